@@ -1,6 +1,9 @@
 #include "evolve/robustness.hpp"
 
+#include <algorithm>
 #include <sstream>
+
+#include "core/parallel_for.hpp"
 
 namespace pdw::evolve {
 namespace {
@@ -13,38 +16,51 @@ std::string label(const std::string& what, double v) {
 
 }  // namespace
 
-RobustnessReport check_robustness(const Walker& walker, SimSettings sim, const RobustnessSettings& settings) {
+RobustnessReport check_robustness(const Walker& walker, SimSettings sim, const RobustnessSettings& settings,
+                                  std::size_t threads) {
   sim.max_steps = settings.required_steps;
   sim.max_time = 0;
   sim.sample_interval = 0;
   sim.scene_interval = 0;
   if (sim.stall_time <= 0) sim.stall_time = 30;  // a variant that stands still must end
-  RobustnessReport report;
-  auto run = [&](const std::string& name, const Walker& w, const SimSettings& s) {
-    const SimResult r = simulate(w, s);
-    RobustnessVariant v{name, r.steps, r.outcome, r.steps >= settings.required_steps};
-    report.variants.push_back(v);
-    return r.steps;
+  struct Job {
+    std::string name;
+    Walker walker;
+    SimSettings sim;
   };
-  report.nominal_steps = run("nominal", walker, sim);
+  std::vector<Job> jobs{{"nominal", walker, sim}};
   for (double sign : {+1.0, -1.0}) {
     Walker w = walker;
     auto a = to_array(w.genes);
     for (double& g : a) g *= 1.0 + sign * settings.gene_tolerance;
     w.genes = genes_from_array(a);
     w.options.initial_push *= 1.0 + sign * settings.gene_tolerance;
-    run(label("genes x", 1.0 + sign * settings.gene_tolerance), w, sim);
+    jobs.push_back({label("genes x", 1.0 + sign * settings.gene_tolerance), w, sim});
   }
   for (double sign : {+1.0, -1.0}) {
     Walker w = walker;
     w.slope += sign * settings.slope_tolerance;
-    run(label("slope ", w.slope), w, sim);
+    jobs.push_back({label("slope ", w.slope), w, sim});
   }
   SimSettings fine = sim;
   fine.dt = settings.second_dt;
-  run(label("dt ", settings.second_dt), walker, fine);
+  jobs.push_back({label("dt ", settings.second_dt), walker, fine});
+
+  // Finest time step first: it is the longest job, and starting it first keeps both threads busy.
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].sim.dt < jobs[b].sim.dt; });
+  std::vector<SimResult> results(jobs.size());
+  parallel_for(jobs.size(), threads, [&](std::size_t k) { results[order[k]] = simulate(jobs[order[k]].walker, jobs[order[k]].sim); });
+
+  RobustnessReport report;
+  report.nominal_steps = results[0].steps;
   report.passed = true;
-  for (const auto& v : report.variants) report.passed = report.passed && v.passed;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const bool passed = results[i].steps >= settings.required_steps;
+    report.variants.push_back({jobs[i].name, results[i].steps, results[i].outcome, passed});
+    report.passed = report.passed && passed;
+  }
   return report;
 }
 

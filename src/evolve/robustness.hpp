@@ -32,7 +32,9 @@ struct RobustnessReport {
   std::vector<RobustnessVariant> variants;
 };
 
-// Simulates the nominal walker and its variants with `sim` (its max_steps is set to required_steps).
-RobustnessReport check_robustness(const Walker& walker, SimSettings sim, const RobustnessSettings& settings);
+// Simulates the nominal walker and its variants with `sim` (its max_steps is set to required_steps),
+// on up to `threads` threads (0 = all cores); the report is the same on any thread count.
+RobustnessReport check_robustness(const Walker& walker, SimSettings sim, const RobustnessSettings& settings,
+                                  std::size_t threads = 1);
 
 }  // namespace pdw::evolve

@@ -26,5 +26,23 @@ TEST(Robustness, AShippedWalkerPasses) {
   for (const auto& v : report.variants) EXPECT_EQ(v.steps, 12) << v.name;
 }
 
+TEST(Robustness, TwoThreadsGiveTheReportOfOne) {
+  const auto f = io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json");
+  RobustnessSettings r;
+  r.required_steps = 3;
+  r.second_dt = 0.002;
+  const RobustnessReport one = check_robustness(f.walker, SimSettings{}, r, 1);
+  const RobustnessReport two = check_robustness(f.walker, SimSettings{}, r, 2);
+  ASSERT_EQ(one.variants.size(), two.variants.size());
+  EXPECT_EQ(one.variants[0].name, "nominal");
+  EXPECT_EQ(one.variants.back().name, "dt 0.002");  // listed in a fixed order, whatever ran first
+  for (std::size_t i = 0; i < one.variants.size(); ++i) {
+    EXPECT_EQ(one.variants[i].name, two.variants[i].name);
+    EXPECT_EQ(one.variants[i].steps, two.variants[i].steps) << one.variants[i].name;
+    EXPECT_EQ(one.variants[i].outcome, two.variants[i].outcome) << one.variants[i].name;
+  }
+  EXPECT_EQ(one.passed, two.passed);
+}
+
 }  // namespace
 }  // namespace pdw::evolve
