@@ -8,6 +8,7 @@ namespace {
 
 struct Options {
   std::string config;
+  std::string start_from;
   std::string out = "evolve-out";
   std::optional<std::uint64_t> seed;
   std::optional<std::size_t> threads, population, generations;
@@ -25,6 +26,9 @@ void add(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "Evaluation threads (0 = all cores; overrides ga.threads)");
   cmd->add_option("--population", o->population, "Population size (overrides ga.population)")->check(CLI::Range(2, 100000));
   cmd->add_option("--generations", o->generations, "Generations (overrides ga.generations)");
+  cmd->add_option("--start-from", o->start_from,
+                  "Walker file whose genes seed the first population (overrides walker.start_from)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (bit-identical to an uninterrupted run)");
   cmd->callback([o] {
     pdw::app::ExperimentConfig c = o->config.empty() ? pdw::app::paper_config() : pdw::app::load_experiment_config(o->config);
@@ -32,6 +36,7 @@ void add(CLI::App& app) {
     if (o->threads) c.threads = *o->threads;
     if (o->population) c.ga.population = *o->population;
     if (o->generations) c.ga.generations = *o->generations;
+    if (!o->start_from.empty()) c.start_from = o->start_from;
     const auto r = pdw::app::run_evolution(c, o->out, o->resume);
     std::cout << "pdw evolve: best walker " << r.best_walker.string() << " walks " << r.best_steps << " steps"
               << (r.robust ? " (passed the robustness check)" : " (did NOT pass the robustness check)") << "\n";

@@ -104,7 +104,7 @@ Choice choose_robust(const evolve::WalkerProblem& problem, const ga::GaState& st
     if (seen.size() >= std::max<std::size_t>(config.robustness_candidates, 1)) break;
     if (std::find(seen.begin(), seen.end(), ind->genes) != seen.end()) continue;
     seen.push_back(ind->genes);
-    const auto report = evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim, config.robustness);
+    const auto report = evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim, config.robustness, config.threads);
     if (seen.size() == 1) c = {ind->genes, ind->evaluation.fitness, report, false, 0, 0};
     if (report.passed) {
       c.genes = ind->genes;
@@ -136,10 +136,35 @@ void write_results(const fs::path& dir, const evolve::WalkerProblem& problem, co
   io::write_file_atomically(dir / "population.json", population.dump(1) + "\n");
 }
 
-std::vector<std::vector<double>> genomes_of(const ga::GaState& state) {
-  std::vector<std::vector<double>> g;
-  for (const auto& ind : state.population) g.push_back(ind.genes);
-  return g;
+// The population's genomes moved inside `bounds` (a curriculum step may lower a bound).
+std::vector<std::vector<double>> genomes_within(const ga::GaState& state, const ga::Bounds& bounds) {
+  std::vector<std::vector<double>> genomes;
+  for (const auto& ind : state.population) {
+    auto g = ind.genes;
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::clamp(g[i], bounds.lo[i], bounds.hi[i]);
+    genomes.push_back(std::move(g));
+  }
+  return genomes;
+}
+
+// Generation 0: the previous curriculum step's population, else clones of config.start_from's
+// walker (mutated like the paper's final step), else uniform in the ranges.
+ga::GaState first_population(const evolve::WalkerProblem& problem, const ExperimentConfig& config,
+                             ga::Evaluator& evaluator, const ga::GaState* previous) {
+  if (previous) return ga::start_from_genomes(problem, config.ga, genomes_within(*previous, problem.bounds()), config.seed, evaluator);
+  if (config.start_from.empty()) return ga::start_uniform(problem, config.ga, config.seed, evaluator);
+  const auto file = io::load_walker_file(config.start_from);
+  const auto genome = problem.genome(file.walker);
+  const auto bounds = problem.bounds();
+  for (std::size_t i = 0; i < genome.size(); ++i)
+    if (!(genome[i] >= bounds.lo[i] && genome[i] <= bounds.hi[i])) {
+      std::ostringstream s;
+      s << "walker.start_from '" << config.start_from.string() << "': "
+        << (i < gene_count ? std::string(gene_table[i].name) : std::string("initial_push")) << " = " << genome[i]
+        << " lies outside this run's range [" << bounds.lo[i] << ", " << bounds.hi[i] << "]";
+      throw std::runtime_error(s.str());
+    }
+  return ga::start_from_genome(problem, config.ga, genome, config.seed, evaluator);
 }
 
 // Section 6: 20 clones of the best, refined on the mean hip displacement alone, in DIR/refine.
@@ -171,27 +196,33 @@ EvolveOutcome finish(const ExperimentConfig& config, const evolve::WalkerProblem
 
 EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::path& out, bool resume) {
   const auto& cur = config.curriculum;
-  std::string csv = "slope,generations,best_steps,reached\n";
+  std::string csv = "slope,push_max,theta_max,generations,best_steps,reached\n";
   std::optional<ga::GaState> previous;
   double steepest = std::nan("");
   EvolveOutcome result;
   for (std::size_t i = 0; i < cur.slopes.size(); ++i) {
     ExperimentConfig c = config;
     c.problem.slope = cur.slopes[i];
+    if (!cur.push_max.empty()) c.problem.push_max = cur.push_max[i];
+    if (!cur.theta_max.empty()) c.problem.theta_max = cur.theta_max[i];
     c.ga.generations = cur.generations_per_slope;
     const evolve::WalkerProblem problem(c.problem);
     ga::Evaluator evaluator(problem, c.threads);
     std::ostringstream name;
     name << "slope-" << std::setprecision(6) << cur.slopes[i];
+    if (!cur.push_max.empty()) name << "-push-" << cur.push_max[i];
+    if (!cur.theta_max.empty()) name << "-theta-" << cur.theta_max[i];
     const fs::path dir = out / name.str();
     const auto reached = [&](const ga::GaState& s) { return best_steps(s.history.back()) >= cur.advance_steps; };
     const ga::GaState state = run_phase(problem, c.ga, evaluator, dir, resume, c.seed, name.str() + " ", [&] {
-      return previous ? ga::start_from_genomes(problem, c.ga, genomes_of(*previous), c.seed, evaluator)
-                      : ga::start_uniform(problem, c.ga, c.seed, evaluator);
+      return first_population(problem, c, evaluator, previous ? &*previous : nullptr);
     }, reached);
     const bool ok = reached(state);
-    csv += name.str().substr(6) + "," + std::to_string(state.generation) + "," +
-           std::to_string(best_steps(state.history.back())) + "," + (ok ? "1" : "0") + "\n";
+    std::ostringstream row;
+    row << std::setprecision(6) << c.problem.slope << "," << (c.problem.evolve_push ? c.problem.push_max : c.problem.fixed_push)
+        << "," << c.problem.theta_max << "," << state.generation << "," << best_steps(state.history.back()) << ","
+        << (ok ? 1 : 0) << "\n";
+    csv += row.str();
     io::write_file_atomically(out / "curriculum.csv", csv);
     if (!ok) break;
     steepest = cur.slopes[i];
@@ -218,7 +249,7 @@ EvolveOutcome run_evolution(const ExperimentConfig& config, const fs::path& out,
     return config.goal_steps > 0 && best_steps(s.history.back()) >= config.goal_steps;
   };
   ga::GaState state = run_phase(problem, config.ga, evaluator, out, resume, config.seed, "",
-                                [&] { return ga::start_uniform(problem, config.ga, config.seed, evaluator); }, goal_reached);
+                                [&] { return first_population(problem, config, evaluator, nullptr); }, goal_reached);
   return finish(config, problem, std::move(state), out, resume);
 }
 

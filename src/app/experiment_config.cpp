@@ -66,6 +66,26 @@ struct Reader {
     out = *n->value<std::string>();
   }
 
+  // An array of numbers in [lo, hi]; `what` says what they are in the message.
+  void numbers(const toml::table& t, const std::string& where, const char* key, std::vector<double>& out, double lo,
+               double hi, const std::string& what) const {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) fail(where + key, "must be an array of " + what);
+    out.clear();
+    for (const auto& v : *a) {
+      const auto d = v.value<double>();
+      if (!d || !v.is_number()) fail(where + key, "must be an array of " + what);
+      if (!(*d >= lo && *d <= hi)) {
+        std::ostringstream s;
+        s << "holds " << *d << ", outside [" << lo << ", " << hi << "] (" << what << ")";
+        fail(where + key, s.str());
+      }
+      out.push_back(*d);
+    }
+  }
+
   const toml::table* table(const toml::table& t, const char* key) const {
     const toml::node* n = t.get(key);
     if (!n) return nullptr;
@@ -126,12 +146,17 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
   }
 
   if (const auto* t = r.table(root, "walker")) {
-    r.only(*t, "walker.", {"slope", "gravity", "evolve_push", "initial_push", "theta_max", "stance_knee_latch"});
+    r.only(*t, "walker.", {"slope", "gravity", "evolve_push", "initial_push", "push_max", "theta_max", "stance_knee_latch",
+                           "start_from"});
     r.number(*t, "walker.", "slope", c.problem.slope, -1.5, 1.5);
     r.number(*t, "walker.", "gravity", c.problem.gravity, 1e-9, 1e9);
     r.boolean(*t, "walker.", "evolve_push", c.problem.evolve_push);
     r.number(*t, "walker.", "initial_push", c.problem.fixed_push, 0.0, 0.6);
+    r.number(*t, "walker.", "push_max", c.problem.push_max, 0.0, push_gene.hi);
     r.number(*t, "walker.", "theta_max", c.problem.theta_max, 0.3, 1.5);
+    std::string start_from;
+    r.string(*t, "walker.", "start_from", start_from);
+    if (!start_from.empty()) c.start_from = (std::filesystem::path(source).parent_path() / start_from).lexically_normal();
     r.boolean(*t, "walker.", "stance_knee_latch", c.problem.stance_knee_latch);
   }
   if (const auto* t = r.table(root, "sim")) {
@@ -201,16 +226,18 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     r.weights(*t, "refine.", c.refine.weights);
   }
   if (const auto* t = r.table(root, "curriculum")) {
-    r.only(*t, "curriculum.", {"slopes", "generations_per_slope", "advance_steps"});
-    if (const toml::node* n = t->get("slopes")) {
-      const toml::array* a = n->as_array();
-      if (!a) r.fail("curriculum.slopes", "must be an array of numbers, e.g. [0.05, 0.075, 0.1]");
-      for (const auto& v : *a) {
-        const auto d = v.value<double>();
-        if (!d || !v.is_number() || !(*d > -1.5 && *d < 1.5)) r.fail("curriculum.slopes", "must hold slopes in radians within (-1.5, 1.5)");
-        c.curriculum.slopes.push_back(*d);
-      }
+    r.only(*t, "curriculum.", {"slopes", "push_max", "theta_max", "generations_per_slope", "advance_steps"});
+    r.numbers(*t, "curriculum.", "slopes", c.curriculum.slopes, -1.5, 1.5, "slopes in radians, e.g. [0.05, 0.075, 0.1]");
+    r.numbers(*t, "curriculum.", "push_max", c.curriculum.push_max, 0.0, push_gene.hi, "pushes in rad/s");
+    r.numbers(*t, "curriculum.", "theta_max", c.curriculum.theta_max, 0.3, 1.5, "angles in radians");
+    for (const char* key : {"push_max", "theta_max"}) {
+      const auto& v = std::string(key) == "push_max" ? c.curriculum.push_max : c.curriculum.theta_max;
+      if (!v.empty() && v.size() != c.curriculum.slopes.size())
+        r.fail(std::string("curriculum.") + key, "has " + std::to_string(v.size()) + " entries, expected one per slope (" +
+                                                     std::to_string(c.curriculum.slopes.size()) + ")");
     }
+    if (!c.curriculum.push_max.empty() && !c.problem.evolve_push)
+      r.fail("curriculum.push_max", "needs walker.evolve_push = true (it bounds the evolved push)");
     r.integer(*t, "curriculum.", "generations_per_slope", c.curriculum.generations_per_slope, 1, 10000000);
     r.integer(*t, "curriculum.", "advance_steps", c.curriculum.advance_steps, 1, 10000000);
   }
@@ -244,7 +271,8 @@ nlohmann::json to_json(const ExperimentConfig& c) {
     stages.push_back({{"max_time", s.max_time}, {"max_steps", s.max_steps}, {"alpha", s.weights.alpha},
                       {"beta", s.weights.beta}, {"gamma", s.weights.gamma}, {"mu", s.weights.mu}});
   return {{"walker", {{"slope", c.problem.slope}, {"gravity", c.problem.gravity}, {"evolve_push", c.problem.evolve_push},
-                      {"initial_push", c.problem.fixed_push}, {"theta_max", c.problem.theta_max},
+                      {"initial_push", c.problem.fixed_push}, {"push_max", c.problem.push_max},
+                      {"theta_max", c.problem.theta_max}, {"start_from", c.start_from.string()},
                       {"stance_knee_latch", c.problem.stance_knee_latch}}},
           {"sim", io::to_json(c.problem.sim)},
           {"ga", ga_settings_to_json(c.ga)},
@@ -254,7 +282,8 @@ nlohmann::json to_json(const ExperimentConfig& c) {
           {"refine", {{"generations", c.refine.generations}, {"max_time", c.refine.max_time},
                       {"alpha", c.refine.weights.alpha}, {"beta", c.refine.weights.beta},
                       {"gamma", c.refine.weights.gamma}, {"mu", c.refine.weights.mu}}},
-          {"curriculum", {{"slopes", c.curriculum.slopes}, {"generations_per_slope", c.curriculum.generations_per_slope},
+          {"curriculum", {{"slopes", c.curriculum.slopes}, {"push_max", c.curriculum.push_max},
+                          {"theta_max", c.curriculum.theta_max}, {"generations_per_slope", c.curriculum.generations_per_slope},
                           {"advance_steps", c.curriculum.advance_steps}}},
           {"robustness", {{"required_steps", c.robustness.required_steps}, {"gene_tolerance", c.robustness.gene_tolerance},
                           {"slope_tolerance", c.robustness.slope_tolerance}, {"second_dt", c.robustness.second_dt},

@@ -22,9 +22,13 @@ struct RefinementConfig {
 
 // Beyond the paper: a curriculum over slope, like its curriculum over simulation time.  Evolve at
 // the first slope; once the best walker walks `advance_steps`, move to the next slope, seeding the
-// population with the previous one.  Empty `slopes` = off.
+// population with the previous one.  Empty `slopes` = off.  `push_max` and `theta_max`, when not
+// empty, hold one bound per slope: lowering them step by step walks a population that needs a push
+// or a wide θ back to the paper's model (from rest, θ ≤ 0.3); genes above a new bound are clamped.
 struct SlopeCurriculum {
   std::vector<double> slopes;
+  std::vector<double> push_max;   // the evolved push's upper bound at each slope (needs evolve_push)
+  std::vector<double> theta_max;  // θ's upper bound at each slope
   std::size_t generations_per_slope = 20;  // give up at a slope after this many generations
   int advance_steps = 100;                 // the best walker's steps that count as walking there
 };
@@ -38,6 +42,7 @@ struct ExperimentConfig {
   SlopeCurriculum curriculum;
   evolve::RobustnessSettings robustness;
   std::size_t robustness_candidates = 5;  // the best this many distinct genomes are checked
+  std::filesystem::path start_from;  // a walker file whose genes seed the first population (empty = uniform)
   int goal_steps = 0;  // stop the GA once its best walker walks this many steps (0 = run every generation)
 };
 

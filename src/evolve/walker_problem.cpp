@@ -20,7 +20,7 @@ ga::Bounds WalkerProblem::bounds() const {
   }
   if (settings_.evolve_push) {
     b.lo.push_back(push_gene.lo);
-    b.hi.push_back(push_gene.hi);
+    b.hi.push_back(settings_.push_max);
   }
   return b;
 }
@@ -41,6 +41,13 @@ Walker WalkerProblem::walker(std::span<const double> genes) const {
   w.options.stance_knee_latch = settings_.stance_knee_latch;
   w.options.initial_push = settings_.evolve_push ? genes[gene_count] : settings_.fixed_push;
   return w;
+}
+
+std::vector<double> WalkerProblem::genome(const Walker& walker) const {
+  const auto a = to_array(walker.genes);
+  std::vector<double> g(a.begin(), a.end());
+  if (settings_.evolve_push) g.push_back(walker.options.initial_push);
+  return g;
 }
 
 SimSettings WalkerProblem::stage_sim(int parameter) const {

@@ -28,6 +28,7 @@ struct WalkerProblemSettings {
   double theta_max = 0.3;         // θ's upper bound (the paper's 0.3; its footnote 6 says too small)
   bool stance_knee_latch = false;
   double fixed_push = 0.0;        // the push when it is not evolved
+  double push_max = push_gene.hi; // the evolved push's upper bound (a push curriculum lowers it to 0)
   SimSettings sim;                // dt, fall and stall limits...; max_time/max_steps come from the stage
   std::vector<StageSimulation> stages{StageSimulation{}};  // indexed by the GA stage's parameter
 };
@@ -44,6 +45,8 @@ class WalkerProblem final : public ga::Problem {
   void prepare_thread() const override;
 
   Walker walker(std::span<const double> genes) const;
+  // The genome of a walker (its genes, then its push when the push is evolved): walker()'s inverse.
+  std::vector<double> genome(const Walker& walker) const;
   SimSettings stage_sim(int parameter) const;
   const WalkerProblemSettings& settings() const { return settings_; }
 

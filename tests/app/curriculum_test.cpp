@@ -1,0 +1,83 @@
+// pdw evolve's slope curriculum with per-step bounds, and runs seeded from a walker file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app_test_support.hpp"
+#include "io/walker_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string root = PDW_SOURCE_ROOT;
+
+// A config in `dir` that starts from the shipped slope-0.05 walker; `extra` is appended.
+fs::path write_config(const fs::path& dir, const std::string& extra, const std::string& theta_max = "0.6") {
+  fs::create_directories(dir);
+  const fs::path p = dir / "config.toml";
+  std::ofstream(p) << "[walker]\nslope = 0.05\nevolve_push = true\ntheta_max = " << theta_max << "\nstart_from = \"" << root
+                   << "/assets/walkers/slope0.05-push.json\"\n[sim]\ndt = 0.005\n[ga]\npopulation = 4\nseed = 2\n"
+                   << "[[stage]]\nmax_time = 20.0\n[robustness]\nrequired_steps = 2\nsecond_dt = 0.005\ncandidates = 1\n"
+                   << extra;
+  return p;
+}
+
+nlohmann::json checkpoint(const fs::path& dir) { return nlohmann::json::parse(pdw_test::read(dir / "checkpoint.json")); }
+
+TEST(PdwEvolveCurriculum, LowersThePushBoundAndStartsFromTheWalkerFile) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_push";
+  fs::remove_all(dir);
+  const auto config = write_config(dir, "[curriculum]\nslopes = [0.05, 0.05]\npush_max = [0.6, 0.0]\n"
+                                        "generations_per_slope = 1\nadvance_steps = 2\n");
+  const auto r = pdw_test::pdw("evolve --threads 2 --config " + config.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  const std::string csv = pdw_test::read(dir / "out" / "curriculum.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "slope,push_max,theta_max,generations,best_steps,reached");
+  EXPECT_NE(csv.find("\n0.05,0.6,0.6,0,"), std::string::npos) << csv;  // the seed walker walks: no generation needed
+  EXPECT_NE(csv.find("\n0.05,0,0.6,"), std::string::npos) << csv;
+
+  // Generation 0 of the first step: individual 0 is the walker file's genome, bit for bit.
+  const auto seed = pdw::io::load_walker_file(root + "/assets/walkers/slope0.05-push.json").walker;
+  const auto genes = pdw::to_array(seed.genes);
+  const auto first = checkpoint(dir / "out" / "slope-0.05-push-0.6")["population"][0]["genes"].get<std::vector<double>>();
+  ASSERT_EQ(first.size(), 12u);
+  for (std::size_t i = 0; i < genes.size(); ++i) EXPECT_EQ(first[i], genes[i]) << i;
+  EXPECT_EQ(first[11], seed.options.initial_push);
+
+  // The second step's bound is 0: every carried-over genome had its push clamped to 0.
+  for (const auto& ind : checkpoint(dir / "out" / "slope-0.05-push-0")["population"])
+    EXPECT_EQ(ind["genes"][11].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
+
+TEST(PdwEvolveCurriculum, AStartWalkerOutsideTheRangesIsAnErrorNamingIt) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_bad_start";
+  fs::remove_all(dir);
+  auto config = write_config(dir, "", "0.5");
+  const auto r = pdw_test::pdw("evolve --config " + config.string() + " --out " + (dir / "out").string() + " --start-from " +
+                               root + "/assets/walkers/evolved-curriculum-slope0.21.json --generations 1");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("evolved-curriculum-slope0.21.json': theta = 0.54"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("outside this run's range [0, 0.5]"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(PdwEvolveCurriculum, BoundListsMustMatchTheSlopes) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_bad_lists";
+  fs::remove_all(dir);
+  auto r = pdw_test::pdw("evolve --out /tmp/pdw_unused --config " +
+                         write_config(dir, "[curriculum]\nslopes = [0.05, 0.1]\ntheta_max = [0.4]\n").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("curriculum.theta_max' has 1 entries, expected one per slope (2)"), std::string::npos) << r.output;
+  r = pdw_test::pdw("evolve --out /tmp/pdw_unused --config " +
+                    write_config(dir, "[curriculum]\nslopes = [0.05]\npush_max = [0.7]\n").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("curriculum.push_max' holds 0.7, outside [0, 0.6]"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
