@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "app/ga_checkpoint.hpp"
@@ -90,9 +91,13 @@ struct Choice {
   int rejected = 0;
 };
 
+using RobustnessCache = std::map<std::vector<double>, evolve::RobustnessReport>;
+
 // The state's distinct genomes, fittest first (the stage's best ever leading), are checked for
 // robustness; the first that passes wins.  If none passes, the fittest is kept, marked not robust.
-Choice choose_robust(const evolve::WalkerProblem& problem, const ga::GaState& state, const ExperimentConfig& config) {
+// `cache` (may be null) remembers reports across calls: a genome is simulated once.
+Choice choose_robust(const evolve::WalkerProblem& problem, const ga::GaState& state, const ExperimentConfig& config,
+                     RobustnessCache* cache = nullptr) {
   std::vector<const ga::Individual*> ranked;
   ranked.push_back(&ga::current_best(state).individual);
   for (const auto& ind : state.population) ranked.push_back(&ind);
@@ -104,7 +109,12 @@ Choice choose_robust(const evolve::WalkerProblem& problem, const ga::GaState& st
     if (seen.size() >= std::max<std::size_t>(config.robustness_candidates, 1)) break;
     if (std::find(seen.begin(), seen.end(), ind->genes) != seen.end()) continue;
     seen.push_back(ind->genes);
-    const auto report = evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim, config.robustness, config.threads);
+    const auto cached = cache ? cache->find(ind->genes) : RobustnessCache::iterator{};
+    const auto report = cache && cached != cache->end()
+                            ? cached->second
+                            : evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim,
+                                                       config.robustness, config.threads);
+    if (cache) cache->emplace(ind->genes, report);
     if (seen.size() == 1) c = {ind->genes, ind->evaluation.fitness, report, false, 0, 0};
     if (report.passed) {
       c.genes = ind->genes;
@@ -181,8 +191,9 @@ std::pair<evolve::WalkerProblem, ga::GaState> refine(const ExperimentConfig& con
 }
 
 EvolveOutcome finish(const ExperimentConfig& config, const evolve::WalkerProblem& problem, ga::GaState state,
-                     const fs::path& out, bool resume, nlohmann::json extra = nlohmann::json::object()) {
-  Choice choice = choose_robust(problem, state, config);
+                     const fs::path& out, bool resume, nlohmann::json extra = nlohmann::json::object(),
+                     RobustnessCache* cache = nullptr) {
+  Choice choice = choose_robust(problem, state, config, cache);
   if (config.refine.generations > 0) {
     auto [refine_problem, refined] = refine(config, choice.genes, out, resume);
     Choice after = choose_robust(refine_problem, refined, config);
@@ -213,7 +224,11 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::pat
     if (!cur.push_max.empty()) name << "-push-" << cur.push_max[i];
     if (!cur.theta_max.empty()) name << "-theta-" << cur.theta_max[i];
     const fs::path dir = out / name.str();
-    const auto reached = [&](const ga::GaState& s) { return best_steps(s.history.back()) >= cur.advance_steps; };
+    RobustnessCache checked;
+    const auto reached = [&](const ga::GaState& s) {
+      return best_steps(s.history.back()) >= cur.advance_steps &&
+             (!cur.advance_robust || choose_robust(problem, s, c, &checked).robust);
+    };
     const ga::GaState state = run_phase(problem, c.ga, evaluator, dir, resume, c.seed, name.str() + " ", [&] {
       return first_population(problem, c, evaluator, previous ? &*previous : nullptr);
     }, reached);
@@ -226,11 +241,15 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::pat
     io::write_file_atomically(out / "curriculum.csv", csv);
     if (!ok) break;
     steepest = cur.slopes[i];
-    result = finish(c, problem, state, dir, resume, {{"slope_curriculum_step", i}});
+    result = finish(c, problem, state, dir, resume, {{"slope_curriculum_step", i}}, &checked);
     previous = state;
   }
-  if (std::isnan(steepest)) throw std::runtime_error("slope curriculum: no walker reached " + std::to_string(cur.advance_steps) +
-                                                     " steps at the first slope " + std::to_string(cur.slopes[0]));
+  if (std::isnan(steepest)) {
+    std::ostringstream s;
+    s << "slope curriculum: no walker " << (cur.advance_robust ? "passed the robustness check with " : "reached ")
+      << cur.advance_steps << " steps at the first slope " << cur.slopes[0];
+    throw std::runtime_error(s.str());
+  }
   fs::copy_file(result.best_walker, out / "best.json", fs::copy_options::overwrite_existing);
   result.best_walker = out / "best.json";
   return result;

@@ -226,7 +226,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     r.weights(*t, "refine.", c.refine.weights);
   }
   if (const auto* t = r.table(root, "curriculum")) {
-    r.only(*t, "curriculum.", {"slopes", "push_max", "theta_max", "generations_per_slope", "advance_steps"});
+    r.only(*t, "curriculum.", {"slopes", "push_max", "theta_max", "generations_per_slope", "advance_steps", "advance_robust"});
     r.numbers(*t, "curriculum.", "slopes", c.curriculum.slopes, -1.5, 1.5, "slopes in radians, e.g. [0.05, 0.075, 0.1]");
     r.numbers(*t, "curriculum.", "push_max", c.curriculum.push_max, 0.0, push_gene.hi, "pushes in rad/s");
     r.numbers(*t, "curriculum.", "theta_max", c.curriculum.theta_max, 0.3, 1.5, "angles in radians");
@@ -240,6 +240,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
       r.fail("curriculum.push_max", "needs walker.evolve_push = true (it bounds the evolved push)");
     r.integer(*t, "curriculum.", "generations_per_slope", c.curriculum.generations_per_slope, 1, 10000000);
     r.integer(*t, "curriculum.", "advance_steps", c.curriculum.advance_steps, 1, 10000000);
+    r.boolean(*t, "curriculum.", "advance_robust", c.curriculum.advance_robust);
   }
   if (const auto* t = r.table(root, "robustness")) {
     r.only(*t, "robustness.", {"required_steps", "gene_tolerance", "slope_tolerance", "second_dt", "candidates"});
@@ -284,7 +285,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
                       {"gamma", c.refine.weights.gamma}, {"mu", c.refine.weights.mu}}},
           {"curriculum", {{"slopes", c.curriculum.slopes}, {"push_max", c.curriculum.push_max},
                           {"theta_max", c.curriculum.theta_max}, {"generations_per_slope", c.curriculum.generations_per_slope},
-                          {"advance_steps", c.curriculum.advance_steps}}},
+                          {"advance_steps", c.curriculum.advance_steps}, {"advance_robust", c.curriculum.advance_robust}}},
           {"robustness", {{"required_steps", c.robustness.required_steps}, {"gene_tolerance", c.robustness.gene_tolerance},
                           {"slope_tolerance", c.robustness.slope_tolerance}, {"second_dt", c.robustness.second_dt},
                           {"candidates", c.robustness_candidates}}}};

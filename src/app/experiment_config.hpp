@@ -31,6 +31,7 @@ struct SlopeCurriculum {
   std::vector<double> theta_max;  // θ's upper bound at each slope
   std::size_t generations_per_slope = 20;  // give up at a slope after this many generations
   int advance_steps = 100;                 // the best walker's steps that count as walking there
+  bool advance_robust = false;             // ... and only once one of the best passes the robustness check
 };
 
 struct ExperimentConfig {

@@ -1,6 +1,7 @@
 // pdw evolve's slope curriculum with per-step bounds, and runs seeded from a walker file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,12 +16,13 @@ namespace {
 const std::string root = PDW_SOURCE_ROOT;
 
 // A config in `dir` that starts from the shipped slope-0.05 walker; `extra` is appended.
-fs::path write_config(const fs::path& dir, const std::string& extra, const std::string& theta_max = "0.6") {
+fs::path write_config(const fs::path& dir, const std::string& extra, const std::string& theta_max = "0.6",
+                      const std::string& second_dt = "0.005") {
   fs::create_directories(dir);
   const fs::path p = dir / "config.toml";
   std::ofstream(p) << "[walker]\nslope = 0.05\nevolve_push = true\ntheta_max = " << theta_max << "\nstart_from = \"" << root
                    << "/assets/walkers/slope0.05-push.json\"\n[sim]\ndt = 0.005\n[ga]\npopulation = 4\nseed = 2\n"
-                   << "[[stage]]\nmax_time = 20.0\n[robustness]\nrequired_steps = 2\nsecond_dt = 0.005\ncandidates = 1\n"
+                   << "[[stage]]\nmax_time = 20.0\n[robustness]\nrequired_steps = 2\nsecond_dt = " << second_dt << "\ncandidates = 1\n"
                    << extra;
   return p;
 }
@@ -31,7 +33,7 @@ TEST(PdwEvolveCurriculum, LowersThePushBoundAndStartsFromTheWalkerFile) {
   const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_push";
   fs::remove_all(dir);
   const auto config = write_config(dir, "[curriculum]\nslopes = [0.05, 0.05]\npush_max = [0.6, 0.0]\n"
-                                        "generations_per_slope = 1\nadvance_steps = 2\n");
+                                        "generations_per_slope = 1\nadvance_steps = 2\nadvance_robust = true\n");
   const auto r = pdw_test::pdw("evolve --threads 2 --config " + config.string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
 
@@ -51,6 +53,22 @@ TEST(PdwEvolveCurriculum, LowersThePushBoundAndStartsFromTheWalkerFile) {
   // The second step's bound is 0: every carried-over genome had its push clamped to 0.
   for (const auto& ind : checkpoint(dir / "out" / "slope-0.05-push-0")["population"])
     EXPECT_EQ(ind["genes"][11].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
+
+TEST(PdwEvolveCurriculum, WithAdvanceRobustAWalkerThatOnlyWalksAtItsOwnDtDoesNotAdvance) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_not_robust";
+  fs::remove_all(dir);
+  // At dt 0.1 no walker takes 2 steps, so the robustness check fails every candidate.
+  const auto config = write_config(dir, "[curriculum]\nslopes = [0.05, 0.06]\ngenerations_per_slope = 2\n"
+                                        "advance_steps = 2\nadvance_robust = true\n", "0.6", "0.1");
+  const auto r = pdw_test::pdw("evolve --threads 2 --config " + config.string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("no walker passed the robustness check with 2 steps at the first slope 0.05"), std::string::npos)
+      << r.output;
+  const std::string csv = pdw_test::read(dir / "out" / "curriculum.csv");  // one row: all generations used, not reached
+  EXPECT_EQ(csv.rfind("slope,push_max,theta_max,generations,best_steps,reached\n0.05,0.6,0.6,2,", 0), 0u) << csv;
+  EXPECT_TRUE(csv.ends_with(",0\n") && std::count(csv.begin(), csv.end(), '\n') == 2) << csv;
   fs::remove_all(dir);
 }
 
