@@ -147,12 +147,14 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
 
   if (const auto* t = r.table(root, "walker")) {
     r.only(*t, "walker.", {"slope", "gravity", "evolve_push", "initial_push", "push_max", "theta_max", "stance_knee_latch",
-                           "start_from"});
+                           "start_from", "slope_offsets"});
     r.number(*t, "walker.", "slope", c.problem.slope, -1.5, 1.5);
     r.number(*t, "walker.", "gravity", c.problem.gravity, 1e-9, 1e9);
     r.boolean(*t, "walker.", "evolve_push", c.problem.evolve_push);
     r.number(*t, "walker.", "initial_push", c.problem.fixed_push, 0.0, 0.6);
     r.number(*t, "walker.", "push_max", c.problem.push_max, 0.0, push_gene.hi);
+    r.numbers(*t, "walker.", "slope_offsets", c.problem.slope_offsets, -0.5, 0.5, "slope offsets in radians, e.g. [0.0, 0.01]");
+    if (c.problem.slope_offsets.empty()) r.fail("walker.slope_offsets", "must hold at least one offset, e.g. [0.0]");
     r.number(*t, "walker.", "theta_max", c.problem.theta_max, 0.3, 1.5);
     std::string start_from;
     r.string(*t, "walker.", "start_from", start_from);
@@ -273,7 +275,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
                       {"beta", s.weights.beta}, {"gamma", s.weights.gamma}, {"mu", s.weights.mu}});
   return {{"walker", {{"slope", c.problem.slope}, {"gravity", c.problem.gravity}, {"evolve_push", c.problem.evolve_push},
                       {"initial_push", c.problem.fixed_push}, {"push_max", c.problem.push_max},
-                      {"theta_max", c.problem.theta_max}, {"start_from", c.start_from.string()},
+                      {"slope_offsets", c.problem.slope_offsets}, {"theta_max", c.problem.theta_max}, {"start_from", c.start_from.string()},
                       {"stance_knee_latch", c.problem.stance_knee_latch}}},
           {"sim", io::to_json(c.problem.sim)},
           {"ga", ga_settings_to_json(c.ga)},

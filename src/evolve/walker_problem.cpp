@@ -1,5 +1,6 @@
 #include "evolve/walker_problem.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 #include "sim/ode/ode_library.hpp"
@@ -8,6 +9,7 @@ namespace pdw::evolve {
 
 WalkerProblem::WalkerProblem(WalkerProblemSettings settings) : settings_(std::move(settings)) {
   if (settings_.stages.empty()) throw std::invalid_argument("walker problem: at least one stage simulation is needed");
+  if (settings_.slope_offsets.empty()) throw std::invalid_argument("walker problem: slope_offsets must hold at least one offset");
 }
 
 std::size_t WalkerProblem::dimension() const { return gene_count + (settings_.evolve_push ? 1 : 0); }
@@ -60,13 +62,30 @@ SimSettings WalkerProblem::stage_sim(int parameter) const {
   return s;
 }
 
+double WalkerProblem::cost_hint(const ga::Evaluation& previous) const {
+  return previous.metrics.size() > 2 ? previous.metrics[2] : 0.0;
+}
+
 ga::Evaluation WalkerProblem::evaluate(std::span<const double> genes, const ga::EvaluationContext& context) const {
-  const SimResult r = simulate(walker(genes), stage_sim(context.parameter));
+  const SimSettings sim = stage_sim(context.parameter);
+  const FitnessWeights& weights = settings_.stages.at(static_cast<std::size_t>(context.parameter)).weights;
   ga::Evaluation e;
-  e.metrics = {static_cast<double>(r.steps), r.distance, r.sim_time};
-  e.outcome = static_cast<int>(r.outcome);
-  e.failed = r.outcome == Outcome::blew_up || r.outcome == Outcome::ode_error;
-  e.fitness = fitness(r, settings_.stages.at(static_cast<std::size_t>(context.parameter)).weights);
+  double fitness_sum = 0.0, sim_time = 0.0;
+  // Reported: the first failed run (blow-up, ODE error) if any, else the one with the fewest steps.
+  std::optional<SimResult> reported;
+  Walker w = walker(genes);
+  for (double offset : settings_.slope_offsets) {
+    w.slope = settings_.slope + offset;
+    const SimResult r = simulate(w, sim);
+    fitness_sum += fitness(r, weights);
+    sim_time += r.sim_time;
+    const bool failed = r.outcome == Outcome::blew_up || r.outcome == Outcome::ode_error;
+    if (!e.failed && (failed || !reported || r.steps < reported->steps)) reported = r;
+    e.failed = e.failed || failed;
+  }
+  e.metrics = {static_cast<double>(reported->steps), reported->distance, sim_time};
+  e.outcome = static_cast<int>(reported->outcome);
+  e.fitness = fitness_sum / static_cast<double>(settings_.slope_offsets.size());
   return e;
 }
 

@@ -3,7 +3,8 @@
 // Genes are section 5.1's eleven, optionally followed by the initial push (a 12th gene).  Each
 // curriculum stage (section 5.3) selects, through its parameter, a simulated time or step limit
 // and the weights α, β, γ, μ.  Blow-ups and ODE errors are failures (scored worst by the GA);
-// falls and stalls are scored normally by equation 2, as in the paper.
+// falls and stalls are scored normally by equation 2, as in the paper.  Metrics: steps, distance
+// and simulated time (summed over slope offsets).
 
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct WalkerProblemSettings {
   bool stance_knee_latch = false;
   double fixed_push = 0.0;        // the push when it is not evolved
   double push_max = push_gene.hi; // the evolved push's upper bound (a push curriculum lowers it to 0)
+  // Each genome is simulated at slope + each offset; fitness is the mean of equation 2 over them and
+  // its steps the fewest, so selection favours gaits that survive a steeper slope too (a slope
+  // curriculum's look-ahead).  {0} = the paper: one simulation at the slope.
+  std::vector<double> slope_offsets{0.0};
   SimSettings sim;                // dt, fall and stall limits...; max_time/max_steps come from the stage
   std::vector<StageSimulation> stages{StageSimulation{}};  // indexed by the GA stage's parameter
 };
@@ -43,6 +48,8 @@ class WalkerProblem final : public ga::Problem {
   std::vector<std::string> metric_names() const override { return {"steps", "distance", "sim_time"}; }
   std::vector<std::string> outcome_names() const override;
   void prepare_thread() const override;
+  // A genome costs about what its parent cost: the simulated time of its evaluation.
+  double cost_hint(const ga::Evaluation& previous) const override;
 
   Walker walker(std::span<const double> genes) const;
   // The genome of a walker (its genes, then its push when the push is evolved): walker()'s inverse.

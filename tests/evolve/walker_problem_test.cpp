@@ -28,6 +28,8 @@ TEST(WalkerProblem, BoundsAreSection51AndThePushGene) {
   EXPECT_EQ(b.hi[10], 0.6);   // θ widened
   EXPECT_EQ(b.lo[0], 0.1);    // sphere radius
   EXPECT_EQ(b.hi[11], 0.6);   // push
+  s.push_max = 0.0;  // a push curriculum's last step: from rest
+  EXPECT_EQ(WalkerProblem(s).bounds().hi[11], 0.0);
 }
 
 TEST(WalkerProblem, EvaluatesTheWalkerTheGenesDescribe) {
@@ -50,6 +52,32 @@ TEST(WalkerProblem, EvaluatesTheWalkerTheGenesDescribe) {
   EXPECT_GT(r.steps, 5);
   EXPECT_FALSE(e.failed);
   EXPECT_EQ(e.outcome, static_cast<int>(Outcome::walking));
+}
+
+TEST(WalkerProblem, SlopeOffsetsAverageTheFitnessAndReportTheFewestSteps) {
+  WalkerProblemSettings s;
+  s.slope = 0.05;
+  s.evolve_push = true;
+  s.theta_max = 0.6;
+  s.sim.dt = 0.005;
+  s.stages = {{40.0, 0, {1, 1, 1, 1}}};
+  s.slope_offsets = {0.0, 0.25};  // at 0.3 the slope-0.05 walker falls at once
+  const WalkerProblem p(s);
+  std::vector<double> genes(pdw_test::slope005_genes.begin(), pdw_test::slope005_genes.end());
+  genes.push_back(pdw_test::slope005_push);
+  const ga::Evaluation e = p.evaluate(genes, {0, 0});
+  Walker w = p.walker(genes);
+  const SimResult gentle = simulate(w, p.stage_sim(0));
+  w.slope = 0.3;
+  const SimResult steep = simulate(w, p.stage_sim(0));
+  ASSERT_GT(gentle.steps, steep.steps);
+  EXPECT_EQ(e.fitness, (fitness(gentle, s.stages[0].weights) + fitness(steep, s.stages[0].weights)) / 2);
+  EXPECT_EQ(e.metrics[0], steep.steps);
+  EXPECT_EQ(e.metrics[1], steep.distance);
+  EXPECT_EQ(e.metrics[2], gentle.sim_time + steep.sim_time);
+  EXPECT_EQ(e.outcome, static_cast<int>(steep.outcome));
+  EXPECT_EQ(p.cost_hint(e), e.metrics[2]);  // a child costs what its parent's simulations took
+  EXPECT_EQ(p.genome(p.walker(genes)), genes);
 }
 
 TEST(WalkerProblem, ABlowUpIsAFailure) {
