@@ -8,6 +8,23 @@
 namespace pdw::evolve {
 namespace {
 
+// The slope-0.05 walker's problem: push evolved, θ up to 0.6, one stage of `max_time`.
+WalkerProblemSettings slope005_problem(double dt, double max_time) {
+  WalkerProblemSettings s;
+  s.slope = 0.05;
+  s.evolve_push = true;
+  s.theta_max = 0.6;
+  s.sim.dt = dt;
+  s.stages = {{max_time, 0, {1, 1, 1, 1}}};
+  return s;
+}
+
+std::vector<double> slope005_genome() {
+  std::vector<double> genes(pdw_test::slope005_genes.begin(), pdw_test::slope005_genes.end());
+  genes.push_back(pdw_test::slope005_push);
+  return genes;
+}
+
 TEST(Fitness, IsEquationTwo) {
   SimResult r;
   r.distance = 3.0;
@@ -33,15 +50,9 @@ TEST(WalkerProblem, BoundsAreSection51AndThePushGene) {
 }
 
 TEST(WalkerProblem, EvaluatesTheWalkerTheGenesDescribe) {
-  WalkerProblemSettings s;
-  s.slope = 0.05;
-  s.evolve_push = true;
-  s.theta_max = 0.6;
-  s.sim.dt = 0.001;
-  s.stages = {{40.0, 0, {1, 1, 1, 1}}};
+  WalkerProblemSettings s = slope005_problem(0.001, 40.0);
   const WalkerProblem p(s);
-  std::vector<double> genes(pdw_test::slope005_genes.begin(), pdw_test::slope005_genes.end());
-  genes.push_back(pdw_test::slope005_push);
+  const std::vector<double> genes = slope005_genome();
   const ga::Evaluation e = p.evaluate(genes, {0, 0});
   Walker w = p.walker(genes);
   EXPECT_EQ(w.options.initial_push, 0.3106);
@@ -55,16 +66,10 @@ TEST(WalkerProblem, EvaluatesTheWalkerTheGenesDescribe) {
 }
 
 TEST(WalkerProblem, SlopeOffsetsAverageTheFitnessAndReportTheFewestSteps) {
-  WalkerProblemSettings s;
-  s.slope = 0.05;
-  s.evolve_push = true;
-  s.theta_max = 0.6;
-  s.sim.dt = 0.005;
-  s.stages = {{40.0, 0, {1, 1, 1, 1}}};
+  WalkerProblemSettings s = slope005_problem(0.005, 40.0);
   s.slope_offsets = {0.0, 0.25};  // at 0.3 the slope-0.05 walker falls at once
   const WalkerProblem p(s);
-  std::vector<double> genes(pdw_test::slope005_genes.begin(), pdw_test::slope005_genes.end());
-  genes.push_back(pdw_test::slope005_push);
+  const std::vector<double> genes = slope005_genome();
   const ga::Evaluation e = p.evaluate(genes, {0, 0});
   Walker w = p.walker(genes);
   const SimResult gentle = simulate(w, p.stage_sim(0));
@@ -81,15 +86,9 @@ TEST(WalkerProblem, SlopeOffsetsAverageTheFitnessAndReportTheFewestSteps) {
 }
 
 TEST(WalkerProblem, ABlowUpIsAFailure) {
-  WalkerProblemSettings s;
-  s.slope = 0.05;
-  s.evolve_push = true;
-  s.theta_max = 0.6;
-  s.sim.dt = 0.5;  // absurd: the walker's joints pull apart; an explosion must not score
-  s.stages = {{10.0, 0, {1, 1, 1, 1}}};
+  WalkerProblemSettings s = slope005_problem(0.5, 10.0);  // absurd dt: the joints pull apart; an explosion must not score
   const WalkerProblem p(s);
-  std::vector<double> genes(pdw_test::slope005_genes.begin(), pdw_test::slope005_genes.end());
-  genes.push_back(pdw_test::slope005_push);
+  const std::vector<double> genes = slope005_genome();
   const ga::Evaluation e = p.evaluate(genes, {0, 0});
   EXPECT_EQ(e.outcome, static_cast<int>(Outcome::blew_up));
   EXPECT_TRUE(e.failed);
