@@ -8,7 +8,7 @@ namespace {
 
 struct Options {
   std::string config;
-  std::string start_from;
+  std::vector<std::string> start_from;
   std::string out = "evolve-out";
   std::optional<std::uint64_t> seed;
   std::optional<std::size_t> threads, population, generations;
@@ -27,7 +27,7 @@ void add(CLI::App& app) {
   cmd->add_option("--population", o->population, "Population size (overrides ga.population)")->check(CLI::Range(2, 100000));
   cmd->add_option("--generations", o->generations, "Generations (overrides ga.generations)");
   cmd->add_option("--start-from", o->start_from,
-                  "Walker file whose genes seed the first population (overrides walker.start_from)")
+                  "Walker file(s) whose genes, and mutated clones of them, make the first population (overrides walker.start_from)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (bit-identical to an uninterrupted run)");
   cmd->callback([o] {
@@ -36,7 +36,7 @@ void add(CLI::App& app) {
     if (o->threads) c.threads = *o->threads;
     if (o->population) c.ga.population = *o->population;
     if (o->generations) c.ga.generations = *o->generations;
-    if (!o->start_from.empty()) c.start_from = o->start_from;
+    if (!o->start_from.empty()) c.start_from.assign(o->start_from.begin(), o->start_from.end());
     const auto r = pdw::app::run_evolution(c, o->out, o->resume);
     std::cout << "pdw evolve: best walker " << r.best_walker.string() << " walks " << r.best_steps << " steps"
               << (r.robust ? " (passed the robustness check)" : " (did NOT pass the robustness check)") << "\n";

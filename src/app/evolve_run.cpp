@@ -157,24 +157,27 @@ std::vector<std::vector<double>> genomes_within(const ga::GaState& state, const 
   return genomes;
 }
 
-// Generation 0: the previous curriculum step's population, else clones of config.start_from's
-// walker (mutated like the paper's final step), else uniform in the ranges.
+// Generation 0: the previous curriculum step's population, else config.start_from's walkers and
+// mutated clones of them in turn (as the paper's final step clones one), else uniform in the ranges.
 ga::GaState first_population(const evolve::WalkerProblem& problem, const ExperimentConfig& config,
                              ga::Evaluator& evaluator, const ga::GaState* previous) {
   if (previous) return ga::start_from_genomes(problem, config.ga, genomes_within(*previous, problem.bounds()), config.seed, evaluator);
   if (config.start_from.empty()) return ga::start_uniform(problem, config.ga, config.seed, evaluator);
-  const auto file = io::load_walker_file(config.start_from);
-  const auto genome = problem.genome(file.walker);
   const auto bounds = problem.bounds();
-  for (std::size_t i = 0; i < genome.size(); ++i)
-    if (!(genome[i] >= bounds.lo[i] && genome[i] <= bounds.hi[i])) {
-      std::ostringstream s;
-      s << "walker.start_from '" << config.start_from.string() << "': "
-        << (i < gene_count ? std::string(gene_table[i].name) : std::string("initial_push")) << " = " << genome[i]
-        << " lies outside this run's range [" << bounds.lo[i] << ", " << bounds.hi[i] << "]";
-      throw std::runtime_error(s.str());
-    }
-  return ga::start_from_genome(problem, config.ga, genome, config.seed, evaluator);
+  std::vector<std::vector<double>> genomes;
+  for (const auto& path : config.start_from) {
+    genomes.push_back(problem.genome(io::load_walker_file(path).walker));
+    const auto& genome = genomes.back();
+    for (std::size_t i = 0; i < genome.size(); ++i)
+      if (!(genome[i] >= bounds.lo[i] && genome[i] <= bounds.hi[i])) {
+        std::ostringstream s;
+        s << "walker.start_from '" << path.string() << "': "
+          << (i < gene_count ? std::string(gene_table[i].name) : std::string("initial_push")) << " = " << genome[i]
+          << " lies outside this run's range [" << bounds.lo[i] << ", " << bounds.hi[i] << "]";
+        throw std::runtime_error(s.str());
+      }
+  }
+  return ga::start_from_clones(problem, config.ga, genomes, config.seed, evaluator);
 }
 
 // Section 6: 20 clones of the best, refined on the mean hip displacement alone, in DIR/refine.

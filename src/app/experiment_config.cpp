@@ -156,9 +156,18 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     r.numbers(*t, "walker.", "slope_offsets", c.problem.slope_offsets, -0.5, 0.5, "slope offsets in radians, e.g. [0.0, 0.01]");
     if (c.problem.slope_offsets.empty()) r.fail("walker.slope_offsets", "must hold at least one offset, e.g. [0.0]");
     r.number(*t, "walker.", "theta_max", c.problem.theta_max, 0.3, 1.5);
-    std::string start_from;
-    r.string(*t, "walker.", "start_from", start_from);
-    if (!start_from.empty()) c.start_from = (std::filesystem::path(source).parent_path() / start_from).lexically_normal();
+    if (const toml::node* n = t->get("start_from")) {  // one path or an array of paths, relative to this file
+      std::vector<std::string> paths;
+      if (n->is_string()) paths.push_back(*n->value<std::string>());
+      else if (const toml::array* a = n->as_array(); a && !a->empty())
+        for (const auto& v : *a) {
+          if (!v.is_string()) r.fail("walker.start_from", "must be a walker file's path or an array of them");
+          paths.push_back(*v.value<std::string>());
+        }
+      else r.fail("walker.start_from", "must be a walker file's path or an array of them");
+      for (const auto& path : paths)
+        c.start_from.push_back((std::filesystem::path(source).parent_path() / path).lexically_normal());
+    }
     r.boolean(*t, "walker.", "stance_knee_latch", c.problem.stance_knee_latch);
   }
   if (const auto* t = r.table(root, "sim")) {
@@ -268,6 +277,14 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
   return parse_experiment_config(text.str(), path.string());
 }
 
+namespace {
+nlohmann::json start_from_json(const std::vector<std::filesystem::path>& paths) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& p : paths) a.push_back(p.string());
+  return a;
+}
+}  // namespace
+
 nlohmann::json to_json(const ExperimentConfig& c) {
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : c.problem.stages)
@@ -275,7 +292,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
                       {"beta", s.weights.beta}, {"gamma", s.weights.gamma}, {"mu", s.weights.mu}});
   return {{"walker", {{"slope", c.problem.slope}, {"gravity", c.problem.gravity}, {"evolve_push", c.problem.evolve_push},
                       {"initial_push", c.problem.fixed_push}, {"push_max", c.problem.push_max},
-                      {"slope_offsets", c.problem.slope_offsets}, {"theta_max", c.problem.theta_max}, {"start_from", c.start_from.string()},
+                      {"slope_offsets", c.problem.slope_offsets}, {"theta_max", c.problem.theta_max}, {"start_from", start_from_json(c.start_from)},
                       {"stance_knee_latch", c.problem.stance_knee_latch}}},
           {"sim", io::to_json(c.problem.sim)},
           {"ga", ga_settings_to_json(c.ga)},

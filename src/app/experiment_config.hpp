@@ -43,7 +43,9 @@ struct ExperimentConfig {
   SlopeCurriculum curriculum;
   evolve::RobustnessSettings robustness;
   std::size_t robustness_candidates = 5;  // the best this many distinct genomes are checked
-  std::filesystem::path start_from;  // a walker file whose genes seed the first population (empty = uniform)
+  // Walker files whose genomes, and mutated clones of them in turn, make the first population
+  // (empty = uniform in the ranges).
+  std::vector<std::filesystem::path> start_from;
   int goal_steps = 0;  // stop the GA once its best walker walks this many steps (0 = run every generation)
 };
 

@@ -148,13 +148,20 @@ GaState start_uniform(const Problem& problem, const GaSettings& s, std::uint64_t
 
 GaState start_from_genome(const Problem& problem, const GaSettings& s, std::span<const double> genome,
                           std::uint64_t seed, Evaluator& evaluator) {
+  return start_from_clones(problem, s, {std::vector<double>(genome.begin(), genome.end())}, seed, evaluator);
+}
+
+GaState start_from_clones(const Problem& problem, const GaSettings& s, const std::vector<std::vector<double>>& genomes,
+                          std::uint64_t seed, Evaluator& evaluator) {
+  if (genomes.empty()) throw std::invalid_argument("start_from_clones: no genome to clone");
   GaState state = empty_state(problem, s, seed, evaluator);
   const Bounds b = problem.bounds();
-  check_genome(problem, b, genome, "start genome");
+  for (std::size_t i = 0; i < genomes.size(); ++i)
+    check_genome(problem, b, genomes[i], genomes.size() == 1 ? "start genome" : "start genome " + std::to_string(i));
   Rng rng(seed);
   for (std::size_t i = 0; i < state.population.size(); ++i) {
-    state.population[i].genes.assign(genome.begin(), genome.end());
-    if (i > 0) mutate(state.population[i].genes, b, s, rng);
+    state.population[i].genes = genomes[i % genomes.size()];
+    if (i >= genomes.size()) mutate(state.population[i].genes, b, s, rng);
   }
   return evaluate_start(s, std::move(state), rng, evaluator);
 }

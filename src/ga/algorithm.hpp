@@ -35,6 +35,11 @@ GaState start_uniform(const Problem& problem, const GaSettings& settings, std::u
 GaState start_from_genome(const Problem& problem, const GaSettings& settings, std::span<const double> genome,
                           std::uint64_t seed, Evaluator& evaluator);
 
+// Generation 0 from several genomes: individual i is genomes[i mod k]; those from k on pass through
+// mutate().  With one genome it is start_from_genome().  Throws like it.
+GaState start_from_clones(const Problem& problem, const GaSettings& settings, const std::vector<std::vector<double>>& genomes,
+                          std::uint64_t seed, Evaluator& evaluator);
+
 // Generation 0 seeded with given genomes (e.g. the final population of an earlier run): the first
 // min(genomes.size(), population) individuals are those genomes, unchanged; the rest are uniform
 // in the bounds.  Throws std::invalid_argument for a genome of the wrong size or out of bounds.

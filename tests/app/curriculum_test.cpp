@@ -72,6 +72,28 @@ TEST(PdwEvolveCurriculum, WithAdvanceRobustAWalkerThatOnlyWalksAtItsOwnDtDoesNot
   fs::remove_all(dir);
 }
 
+TEST(PdwEvolveCurriculum, SeveralStartWalkersTakeTurns) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_start_from_two";
+  fs::remove_all(dir);
+  const auto config = write_config(dir, "");
+  const std::string a = root + "/assets/walkers/slope0.05-push.json", b = root + "/assets/walkers/slope0.1-push.json";
+  const auto r = pdw_test::pdw("evolve --generations 0 --config " + config.string() + " --out " + (dir / "out").string() +
+                               " --start-from " + a + " " + b);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto population = checkpoint(dir / "out")["population"];
+  ASSERT_EQ(population.size(), 4u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto w = pdw::io::load_walker_file(i == 0 ? a : b).walker;
+    const auto genes = population[i]["genes"].get<std::vector<double>>();
+    const auto expected = pdw::to_array(w.genes);
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), genes.begin())) << i;
+    EXPECT_EQ(genes[11], w.options.initial_push) << i;
+  }
+  const auto echoed = nlohmann::json::parse(pdw_test::read(dir / "out" / "config.json"))["walker"]["start_from"];
+  EXPECT_EQ(echoed, nlohmann::json({a, b}));
+  fs::remove_all(dir);
+}
+
 TEST(PdwEvolveCurriculum, AStartWalkerOutsideTheRangesIsAnErrorNamingIt) {
   const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_bad_start";
   fs::remove_all(dir);

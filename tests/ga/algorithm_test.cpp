@@ -201,6 +201,27 @@ TEST(Algorithm, RefinementStartsFromClonesOfOneGenome) {
   EXPECT_THROW(start_from_genome(p, s, std::vector<double>(3, 0.0), 1, ev), std::invalid_argument);
 }
 
+TEST(Algorithm, StartsFromClonesOfSeveralGenomesInTurn) {
+  testing::ShiftedSphere p(2);
+  GaSettings s;
+  s.population = 7;
+  s.gene_mutation_probability = 1.0;  // every clone differs from its original
+  Evaluator ev(p, 2);
+  const std::vector<std::vector<double>> seeds{{1, 1}, {-2, 3}, {0, 0}};
+  const auto state = start_from_clones(p, s, seeds, 4, ev);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(state.population[i].genes, seeds[i]);
+  for (std::size_t i = 3; i < 7; ++i) {
+    const auto& original = seeds[i % 3];
+    EXPECT_NE(state.population[i].genes, original) << i;
+    for (std::size_t g = 0; g < 2; ++g)  // a mutation moves a gene by at most 10 % of its range (10)
+      EXPECT_LE(std::fabs(state.population[i].genes[g] - original[g]), 1.0 + 1e-12) << i;
+  }
+  // One genome: the paper's final step, draw for draw.
+  const auto one = start_from_clones(p, s, {seeds[1]}, 9, ev), same = start_from_genome(p, s, seeds[1], 9, ev);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(one.population[i].genes, same.population[i].genes);
+  EXPECT_THROW(start_from_clones(p, s, {}, 1, ev), std::invalid_argument);
+}
+
 TEST(Algorithm, RejectsAStateOrEvaluatorOfAnotherProblem) {
   testing::ShiftedSphere sphere(3);
   testing::Flaky flaky;
