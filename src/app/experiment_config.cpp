@@ -110,6 +110,7 @@ struct Reader {
     number(t, where, "beta", w.beta, -1e6, 1e6);
     number(t, where, "gamma", w.gamma, -1e6, 1e6);
     number(t, where, "mu", w.mu, -1e6, 1e6);
+    number(t, where, "rho", w.rho, -1e6, 1e6);
   }
 };
 
@@ -210,7 +211,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
       const toml::table* t = (*stages)[i].as_table();
       const std::string where = "stage[" + std::to_string(i) + "].";
       if (!t) r.fail("stage[" + std::to_string(i) + "]", "must be a table");
-      r.only(*t, where, {"name", "max_time", "max_steps", "alpha", "beta", "gamma", "mu", "advance_metric",
+      r.only(*t, where, {"name", "max_time", "max_steps", "alpha", "beta", "gamma", "mu", "rho", "advance_metric",
                          "advance_statistic", "advance_comparison", "advance_threshold", "max_generations"});
       ga::Stage stage;
       stage.name = "stage " + std::to_string(i + 1);
@@ -231,7 +232,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     }
   }
   if (const auto* t = r.table(root, "refine")) {
-    r.only(*t, "refine.", {"generations", "max_time", "alpha", "beta", "gamma", "mu"});
+    r.only(*t, "refine.", {"generations", "max_time", "alpha", "beta", "gamma", "mu", "rho"});
     r.integer(*t, "refine.", "generations", c.refine.generations, 0, 10000000);
     r.number(*t, "refine.", "max_time", c.refine.max_time, 1e-3, 1e7);
     r.weights(*t, "refine.", c.refine.weights);
@@ -289,7 +290,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : c.problem.stages)
     stages.push_back({{"max_time", s.max_time}, {"max_steps", s.max_steps}, {"alpha", s.weights.alpha},
-                      {"beta", s.weights.beta}, {"gamma", s.weights.gamma}, {"mu", s.weights.mu}});
+                      {"beta", s.weights.beta}, {"gamma", s.weights.gamma}, {"mu", s.weights.mu}, {"rho", s.weights.rho}});
   return {{"walker", {{"slope", c.problem.slope}, {"gravity", c.problem.gravity}, {"evolve_push", c.problem.evolve_push},
                       {"initial_push", c.problem.fixed_push}, {"push_max", c.problem.push_max},
                       {"slope_offsets", c.problem.slope_offsets}, {"theta_max", c.problem.theta_max}, {"start_from", start_from_json(c.start_from)},
@@ -301,7 +302,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
           {"stage_simulations", stages},
           {"refine", {{"generations", c.refine.generations}, {"max_time", c.refine.max_time},
                       {"alpha", c.refine.weights.alpha}, {"beta", c.refine.weights.beta},
-                      {"gamma", c.refine.weights.gamma}, {"mu", c.refine.weights.mu}}},
+                      {"gamma", c.refine.weights.gamma}, {"mu", c.refine.weights.mu}, {"rho", c.refine.weights.rho}}},
           {"curriculum", {{"slopes", c.curriculum.slopes}, {"push_max", c.curriculum.push_max},
                           {"theta_max", c.curriculum.theta_max}, {"generations_per_slope", c.curriculum.generations_per_slope},
                           {"advance_steps", c.curriculum.advance_steps}, {"advance_robust", c.curriculum.advance_robust}}},

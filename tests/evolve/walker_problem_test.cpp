@@ -34,6 +34,26 @@ TEST(Fitness, IsEquationTwo) {
   EXPECT_DOUBLE_EQ(fitness(r, {2.0, 3.0, 4.0, 5.0}), 2 * 3.0 - 3 * 0.5 - 4 * 0.25 - 5 * 0.1);
 }
 
+SimResult with_heel_strikes(const std::vector<double>& times) {
+  SimResult r;
+  for (double t : times) r.events.push_back({GaitEventKind::heel_strike, t});
+  r.events.push_back({GaitEventKind::knee_strike, 0.5});  // other events do not count
+  return r;
+}
+
+TEST(Fitness, StepIrregularityIsZeroForPeriodOneAndTwoAndSumsTheWandering) {
+  EXPECT_EQ(step_irregularity(with_heel_strikes({0, 4, 8, 12, 16, 20, 24, 28})), 0.0);
+  EXPECT_EQ(step_irregularity(with_heel_strikes({0, 3, 8, 11, 16, 19, 24, 27, 32})), 0.0);  // 3, 5, 3, 5, ...
+  // Periods 4, 4, 4, 4, 5, 3, 4: second half from n = 3: |4-4| + |5-4| + |3-5| + |4-3| = 4 (k = 1);
+  // k = 2: |4-4| + |5-4| + |3-4| + |4-5| = 3, the better.
+  EXPECT_DOUBLE_EQ(step_irregularity(with_heel_strikes({0, 4, 8, 12, 16, 21, 24, 28})), 3.0);
+  EXPECT_EQ(step_irregularity(with_heel_strikes({0, 4, 9, 12, 16})), 0.0);  // too few steps to judge
+  SimResult r = with_heel_strikes({0, 4, 8, 12, 16, 21, 24, 28});
+  r.distance = 10.0;
+  EXPECT_EQ(fitness(r, {1, 0, 0, 0, 0}), 10.0);
+  EXPECT_DOUBLE_EQ(fitness(r, {1, 0, 0, 0, 2}), 10.0 - 2 * 3.0);
+}
+
 TEST(WalkerProblem, BoundsAreSection51AndThePushGene) {
   WalkerProblemSettings s;
   EXPECT_EQ(WalkerProblem(s).dimension(), 11u);
