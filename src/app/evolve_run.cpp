@@ -253,7 +253,10 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::pat
       << cur.advance_steps << " steps at the first slope " << cur.slopes[0];
     throw std::runtime_error(s.str());
   }
-  fs::copy_file(result.best_walker, out / "best.json", fs::copy_options::overwrite_existing);
+  std::ifstream steepest_walker(result.best_walker);
+  std::stringstream text;
+  text << steepest_walker.rdbuf();
+  io::write_file_atomically(out / "best.json", text.str());  // a kill never leaves half a best.json
   result.best_walker = out / "best.json";
   return result;
 }

@@ -50,6 +50,9 @@ TEST(PdwEvolveCurriculum, LowersThePushBoundAndStartsFromTheWalkerFile) {
   for (std::size_t i = 0; i < genes.size(); ++i) EXPECT_EQ(first[i], genes[i]) << i;
   EXPECT_EQ(first[11], seed.options.initial_push);
 
+  // The run's best.json is the steepest reached step's.
+  EXPECT_EQ(pdw_test::read(dir / "out" / "best.json"), pdw_test::read(dir / "out" / "slope-0.05-push-0.6" / "best.json"));
+
   // The second step's bound is 0: every carried-over genome had its push clamped to 0.
   for (const auto& ind : checkpoint(dir / "out" / "slope-0.05-push-0")["population"])
     EXPECT_EQ(ind["genes"][11].get<double>(), 0.0);
