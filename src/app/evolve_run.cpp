@@ -242,16 +242,21 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::pat
         << (ok ? 1 : 0) << "\n";
     csv += row.str();
     io::write_file_atomically(out / "curriculum.csv", csv);
-    if (!ok) break;
+    if (!ok) {  // keep the stalled step's best too (robustness-checked, no refinement)
+      write_results(dir, problem, state, c, choose_robust(problem, state, c, &checked),
+                    {{"slope_curriculum_step", i}, {"reached", false}});
+      if (std::isnan(steepest)) {
+        std::ostringstream s;
+        s << "slope curriculum: no walker " << (cur.advance_robust ? "passed the robustness check with " : "reached ")
+          << cur.advance_steps << " steps at the first slope " << cur.slopes[0] << " (its best walker: "
+          << (dir / "best.json").string() << ")";
+        throw std::runtime_error(s.str());
+      }
+      break;
+    }
     steepest = cur.slopes[i];
     result = finish(c, problem, state, dir, resume, {{"slope_curriculum_step", i}}, &checked);
     previous = state;
-  }
-  if (std::isnan(steepest)) {
-    std::ostringstream s;
-    s << "slope curriculum: no walker " << (cur.advance_robust ? "passed the robustness check with " : "reached ")
-      << cur.advance_steps << " steps at the first slope " << cur.slopes[0];
-    throw std::runtime_error(s.str());
   }
   std::ifstream steepest_walker(result.best_walker);
   std::stringstream text;

@@ -72,6 +72,12 @@ TEST(PdwEvolveCurriculum, WithAdvanceRobustAWalkerThatOnlyWalksAtItsOwnDtDoesNot
   const std::string csv = pdw_test::read(dir / "out" / "curriculum.csv");  // one row: all generations used, not reached
   EXPECT_EQ(csv.rfind("slope,push_max,theta_max,generations,best_steps,reached\n0.05,0.6,0.6,2,", 0), 0u) << csv;
   EXPECT_TRUE(csv.ends_with(",0\n") && std::count(csv.begin(), csv.end(), '\n') == 2) << csv;
+  // The stalled step still leaves its best walker, marked as not reached, and the error names it.
+  const fs::path stalled = dir / "out" / "slope-0.05" / "best.json";
+  EXPECT_NE(r.output.find("(its best walker: " + stalled.string() + ")"), std::string::npos) << r.output;
+  const auto report = nlohmann::json::parse(pdw_test::read(stalled))["report"];
+  EXPECT_EQ(report["reached"], false);
+  EXPECT_EQ(report["robust"], false);
   fs::remove_all(dir);
 }
 
