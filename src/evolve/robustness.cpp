@@ -1,6 +1,7 @@
 #include "evolve/robustness.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <sstream>
 
 #include "core/parallel_for.hpp"
@@ -48,7 +49,7 @@ RobustnessReport check_robustness(const Walker& walker, SimSettings sim, const R
 
   // Finest time step first: it is the longest job, and starting it first keeps both threads busy.
   std::vector<std::size_t> order(jobs.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].sim.dt < jobs[b].sim.dt; });
   std::vector<SimResult> results(jobs.size());
   parallel_for(jobs.size(), threads, [&](std::size_t k) { results[order[k]] = simulate(jobs[order[k]].walker, jobs[order[k]].sim); });
