@@ -146,36 +146,38 @@ void write_results(const fs::path& dir, const evolve::WalkerProblem& problem, co
   io::write_file_atomically(dir / "population.json", population.dump(1) + "\n");
 }
 
-// The population's genomes moved inside `bounds` (a curriculum step may lower a bound).
+// `genome` moved inside `bounds` (a curriculum step may lower a bound).
+std::vector<double> clamped(std::vector<double> genome, const ga::Bounds& bounds) {
+  for (std::size_t i = 0; i < genome.size(); ++i) genome[i] = std::clamp(genome[i], bounds.lo[i], bounds.hi[i]);
+  return genome;
+}
+
 std::vector<std::vector<double>> genomes_within(const ga::GaState& state, const ga::Bounds& bounds) {
   std::vector<std::vector<double>> genomes;
-  for (const auto& ind : state.population) {
-    auto g = ind.genes;
-    for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::clamp(g[i], bounds.lo[i], bounds.hi[i]);
-    genomes.push_back(std::move(g));
-  }
+  for (const auto& ind : state.population) genomes.push_back(clamped(ind.genes, bounds));
   return genomes;
 }
 
 // Generation 0: the previous curriculum step's population, else config.start_from's walkers and
 // mutated clones of them in turn (as the paper's final step clones one), else uniform in the ranges.
+// A start walker must lie inside `allowed` (the run's own ranges); inside those, a gene above a bound
+// the curriculum lowered is clamped onto it, as a carried-over population's would be.
 ga::GaState first_population(const evolve::WalkerProblem& problem, const ExperimentConfig& config,
-                             ga::Evaluator& evaluator, const ga::GaState* previous) {
+                             ga::Evaluator& evaluator, const ga::GaState* previous, const ga::Bounds& allowed) {
   if (previous) return ga::start_from_genomes(problem, config.ga, genomes_within(*previous, problem.bounds()), config.seed, evaluator);
   if (config.start_from.empty()) return ga::start_uniform(problem, config.ga, config.seed, evaluator);
-  const auto bounds = problem.bounds();
   std::vector<std::vector<double>> genomes;
   for (const auto& path : config.start_from) {
-    genomes.push_back(problem.genome(io::load_walker_file(path).walker));
-    const auto& genome = genomes.back();
+    const auto genome = problem.genome(io::load_walker_file(path).walker);
     for (std::size_t i = 0; i < genome.size(); ++i)
-      if (!(genome[i] >= bounds.lo[i] && genome[i] <= bounds.hi[i])) {
+      if (!(genome[i] >= allowed.lo[i] && genome[i] <= allowed.hi[i])) {
         std::ostringstream s;
         s << "walker.start_from '" << path.string() << "': "
           << (i < gene_count ? std::string(gene_table[i].name) : std::string("initial_push")) << " = " << genome[i]
-          << " lies outside this run's range [" << bounds.lo[i] << ", " << bounds.hi[i] << "]";
+          << " lies outside this run's range [" << allowed.lo[i] << ", " << allowed.hi[i] << "]";
         throw std::runtime_error(s.str());
       }
+    genomes.push_back(clamped(genome, problem.bounds()));
   }
   return ga::start_from_clones(problem, config.ga, genomes, config.seed, evaluator);
 }
@@ -208,12 +210,22 @@ EvolveOutcome finish(const ExperimentConfig& config, const evolve::WalkerProblem
   return {out / "best.json", choice.robust, choice.report.nominal_steps};
 }
 
+// The ranges of a curriculum's widest step: what a start walker must lie inside.
+ga::Bounds widest_bounds(const ExperimentConfig& config) {
+  auto widest = config.problem;
+  const auto& cur = config.curriculum;
+  if (!cur.push_max.empty()) widest.push_max = std::max(widest.push_max, *std::ranges::max_element(cur.push_max));
+  if (!cur.theta_max.empty()) widest.theta_max = std::max(widest.theta_max, *std::ranges::max_element(cur.theta_max));
+  return evolve::WalkerProblem(widest).bounds();
+}
+
 EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::path& out, bool resume) {
   const auto& cur = config.curriculum;
   std::string csv = "slope,push_max,theta_max,generations,best_steps,reached\n";
   std::optional<ga::GaState> previous;
   double steepest = std::nan("");
   EvolveOutcome result;
+  const ga::Bounds allowed = widest_bounds(config);
   for (std::size_t i = 0; i < cur.slopes.size(); ++i) {
     ExperimentConfig c = config;
     c.problem.slope = cur.slopes[i];
@@ -233,7 +245,7 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, const fs::pat
              (!cur.advance_robust || choose_robust(problem, s, c, &checked).robust);
     };
     const ga::GaState state = run_phase(problem, c.ga, evaluator, dir, resume, c.seed, name.str() + " ", [&] {
-      return first_population(problem, c, evaluator, previous ? &*previous : nullptr);
+      return first_population(problem, c, evaluator, previous ? &*previous : nullptr, allowed);
     }, reached);
     const bool ok = reached(state);
     std::ostringstream row;
@@ -279,7 +291,7 @@ EvolveOutcome run_evolution(const ExperimentConfig& config, const fs::path& out,
     return config.goal_steps > 0 && best_steps(s.history.back()) >= config.goal_steps;
   };
   ga::GaState state = run_phase(problem, config.ga, evaluator, out, resume, config.seed, "",
-                                [&] { return first_population(problem, config, evaluator, nullptr); }, goal_reached);
+                                [&] { return first_population(problem, config, evaluator, nullptr, problem.bounds()); }, goal_reached);
   return finish(config, problem, std::move(state), out, resume);
 }
 

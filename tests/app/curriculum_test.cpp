@@ -103,6 +103,27 @@ TEST(PdwEvolveCurriculum, SeveralStartWalkersTakeTurns) {
   fs::remove_all(dir);
 }
 
+TEST(PdwEvolveCurriculum, AStartWalkerAboveTheFirstStepsLoweredBoundIsClampedOntoIt) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_clamped_start";
+  fs::remove_all(dir);
+  // The seed walker's θ is 0.6, the run's range; the first step allows 0.59 (a continuation restarted
+  // where one stopped): the walker starts at 0.59 instead of being refused.
+  const auto config = write_config(dir, "[curriculum]\nslopes = [0.05]\ntheta_max = [0.59]\n"
+                                        "generations_per_slope = 1\nadvance_steps = 1\n");
+  const auto r = pdw_test::pdw("evolve --config " + config.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto seed = pdw::io::load_walker_file(root + "/assets/walkers/slope0.05-push.json").walker;
+  ASSERT_GT(seed.genes.theta, 0.59);
+  auto expected = pdw::to_array(seed.genes);
+  const auto first = checkpoint(dir / "out" / "slope-0.05-theta-0.59")["population"][0]["genes"].get<std::vector<double>>();
+  ASSERT_EQ(first.size(), 12u);
+  expected[10] = 0.59;  // θ is the last of section 5.1's genes
+  ASSERT_EQ(std::string(pdw::gene_table[10].name), "theta");
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(first[i], expected[i]) << i;
+  EXPECT_EQ(first[11], seed.options.initial_push);
+  fs::remove_all(dir);
+}
+
 TEST(PdwEvolveCurriculum, AStartWalkerOutsideTheRangesIsAnErrorNamingIt) {
   const fs::path dir = fs::temp_directory_path() / "pdw_curriculum_bad_start";
   fs::remove_all(dir);
