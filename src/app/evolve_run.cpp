@@ -203,8 +203,9 @@ EvolveOutcome finish(const ExperimentConfig& config, const evolve::WalkerProblem
     auto [refine_problem, refined] = refine(config, choice.genes, out, resume);
     Choice after = choose_robust(refine_problem, refined, config);
     extra["refined"] = {{"robust", after.robust}, {"steps", after.report.nominal_steps}};
-    // The refinement's fitness is another scale; keep its walker only if it is robust too.
-    if (after.robust || !choice.robust) choice = after;
+    // The refinement's fitness is another scale, and it may walk fewer steps: keep its walker only
+    // if it passes the robustness check, so the GA's best is never lost to it.
+    if (after.robust) choice = after;
   }
   write_results(out, problem, state, config, choice, extra);
   return {out / "best.json", choice.robust, choice.report.nominal_steps};

@@ -1,4 +1,5 @@
-// pdw evolve's slope curriculum with per-step bounds, and runs seeded from a walker file.
+// pdw evolve end to end: the slope curriculum with per-step bounds, runs seeded from walker files, and
+// the paper's final step (refine) never losing the GA's best.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,6 +134,24 @@ TEST(PdwEvolveCurriculum, AStartWalkerOutsideTheRangesIsAnErrorNamingIt) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("evolved-curriculum-slope0.21.json': theta = 0.54"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("outside this run's range [0, 0.5]"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(PdwEvolveRefine, ARefinedWalkerThatIsNotRobustDoesNotReplaceTheGasBest) {
+  const fs::path dir = fs::temp_directory_path() / "pdw_refine_not_robust";
+  fs::remove_all(dir);
+  // At second_dt 0.1 no walker takes 2 steps, so neither the GA's best nor the refined one is robust.
+  const auto config = write_config(dir, "[refine]\ngenerations = 2\nmax_time = 20.0\n", "0.6", "0.1");
+  const auto r = pdw_test::pdw("evolve --generations 0 --config " + config.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(dir / "out" / "refine" / "checkpoint.json"));
+  const auto report = nlohmann::json::parse(pdw_test::read(dir / "out" / "best.json"))["report"];
+  EXPECT_EQ(report["refined"]["robust"], false);
+  // best.json is the GA's winner: equation 2's fitness (the walker moves forward), not the
+  // refinement's −⟨ΔZ⟩, which is never positive.
+  const auto best = checkpoint(dir / "out")["best_per_stage"].back()["individual"]["fitness"].get<double>();
+  EXPECT_GT(report["fitness"].get<double>(), 0.0);
+  EXPECT_EQ(report["fitness"].get<double>(), best);
   fs::remove_all(dir);
 }
 
