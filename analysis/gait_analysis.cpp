@@ -65,7 +65,7 @@ GaitReport analyse_gait(const GaitSeries& series, const StepMap* map, const Anal
   r.series = series;
   const auto& x = series.sections;
   for (int k = 1; k <= settings.max_period; ++k)
-    r.tail_spreads.push_back(tail_spread(x, k, settings.tail_steps));
+    r.tail_spreads.push_back(tail_spread(x, k, tail_comparisons(k, settings)));
   r.period = series.fell ? 0 : detect_period(x, settings);
   r.outcome = series.fell ? GaitOutcome::fell
               : r.period > 0 ? GaitOutcome::periodic

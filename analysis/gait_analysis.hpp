@@ -27,7 +27,7 @@ struct GaitReport {
   int period = 0;                    // 0 = no period <= max_period
   int transient_steps = -1;          // -1 when not periodic
   double noise_floor = 0.0;          // see periodicity.hpp
-  std::vector<double> tail_spreads;  // tail spread for k = 1 .. max_period (+inf: too short)
+  std::vector<double> tail_spreads;  // tail spread for k = 1 .. max_period over tail_comparisons(k) (+inf: too short)
   std::vector<ReturnMapRow> return_map;
   // Newton + finite differences on the step map (present when a map was given and the gait is
   // periodic; converged or not, with its failure).

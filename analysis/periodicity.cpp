@@ -18,9 +18,11 @@ double tail_spread(const std::vector<Eigen::VectorXd>& x, int k, int tail) {
   return *std::max_element(d.end() - tail, d.end());
 }
 
+int tail_comparisons(int k, const AnalysisSettings& settings) { return std::max(settings.tail_steps, 2 * k); }
+
 int detect_period(const std::vector<Eigen::VectorXd>& x, const AnalysisSettings& settings) {
   for (int k = 1; k <= settings.max_period; ++k)
-    if (tail_spread(x, k, settings.tail_steps) <= settings.periodicity_tolerance) return k;
+    if (tail_spread(x, k, tail_comparisons(k, settings)) <= settings.periodicity_tolerance) return k;
   return 0;
 }
 

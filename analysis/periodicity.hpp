@@ -1,9 +1,11 @@
 #pragma once
 // Period, transient and noise floor of a sequence of section states.  A gait has period k when
 // the tail of the sequence repeats after k steps: |x(n+k) - x(n)|_inf <= tolerance for each of
-// the last `tail_steps` comparisons.  The smallest such k <= max_period wins, so a period-2
-// gait (judged on x(n+2) - x(n)) is told apart from a period-1 one whose noise exceeds the
-// tolerance: the latter has no k at all.
+// the last tail_comparisons(k) comparisons, which span at least two whole cycles.  The smallest
+// such k <= max_period wins, so a period-2 gait (judged on x(n+2) - x(n)) is told apart from a
+// period-1 one whose noise exceeds the tolerance: the latter has no k at all.  Two cycles, not
+// a fixed 8 comparisons, because a noisy gait whose wander straddles the tolerance otherwise
+// passes at some long k by chance (a period-2 walker wandering by 4e-4 was called "period 14").
 
 #include <Eigen/Core>
 #include <vector>
@@ -18,7 +20,11 @@ std::vector<double> k_step_differences(const std::vector<Eigen::VectorXd>& x, in
 // The largest of the last `tail` k-step differences; +inf when fewer than `tail` exist.
 double tail_spread(const std::vector<Eigen::VectorXd>& x, int k, int tail);
 
-// Smallest k in 1..max_period whose tail spread is within periodicity_tolerance; 0 if none.
+// Comparisons judged at lag k: max(tail_steps, 2k).
+int tail_comparisons(int k, const AnalysisSettings& settings);
+
+// Smallest k in 1..max_period whose tail spread over tail_comparisons(k) is within periodicity_tolerance;
+// 0 if none.
 int detect_period(const std::vector<Eigen::VectorXd>& x, const AnalysisSettings& settings);
 
 // Number of leading states before every later state stays within `tolerance` of the limit

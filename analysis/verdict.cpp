@@ -30,8 +30,8 @@ void add_period_reasons(const GaitReport& r, std::vector<std::string>& reasons) 
     for (int k = 1; k <= static_cast<int>(r.tail_spreads.size()); ++k)
       if (r.tail_spreads[k - 1] < r.tail_spreads[best - 1]) best = k;
     reasons.push_back("not periodic: no k <= " + std::to_string(s.max_period) + " with |x(n+k) - x(n)| <= " +
-                      number(s.periodicity_tolerance) + " over the last " + std::to_string(s.tail_steps) +
-                      " steps (smallest spread " + number(r.tail_spreads[best - 1]) + " at k = " +
+                      number(s.periodicity_tolerance) + " over the last max(" + std::to_string(s.tail_steps) +
+                      ", 2k) steps (smallest spread " + number(r.tail_spreads[best - 1]) + " at k = " +
                       std::to_string(best) + ", noise floor " + number(r.noise_floor) + ")");
     return;
   }

@@ -66,6 +66,24 @@ TEST(Periodicity, NoisyPeriodTwoIsPeriodTwoWhenTheNoiseIsUnderTheTolerance) {
   EXPECT_LT(noise_floor(x, 2, 8), 2e-8);
 }
 
+TEST(Periodicity, ALongPeriodMustRepeatForTwoWholeCycles) {
+  // Wandering states whose last 8 lag-8 comparisons happen to be exact, the 8 before not: a
+  // near-return by chance, not a period-8 orbit.  The 16 last states are the 8 before them
+  // repeated; everything earlier is distinct.
+  const auto wander = [](int n) { return v2(0.1 * std::sin(1.7 * n), 0.1 * std::cos(2.3 * n)); };
+  const int n = 40;
+  const auto by_chance = series(n, [&](int i) { return i >= n - 8 ? wander(i - 8) : wander(i); });
+  EXPECT_LE(tail_spread(by_chance, 8, 8), 1e-12);
+  EXPECT_GT(tail_spread(by_chance, 8, 16), 1e-3);
+  EXPECT_EQ(tail_comparisons(8, {}), 16);
+  EXPECT_EQ(detect_period(by_chance, {}), 0);
+  // A true period-8 orbit over the same length is found.
+  const auto periodic = series(n, [&](int i) { return wander(i % 8); });
+  EXPECT_EQ(detect_period(periodic, {}), 8);
+  // Short periods keep the fixed tail of 8.
+  EXPECT_EQ(tail_comparisons(2, {}), 8);
+}
+
 TEST(Periodicity, TooShortASeriesHasNoPeriod) {
   const auto x = series(5, [](int) { return v2(0.0, 0.0); });
   EXPECT_TRUE(std::isinf(tail_spread(x, 1, 8)));
