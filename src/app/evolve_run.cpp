@@ -49,7 +49,9 @@ ga::GaState run_phase(const ga::Problem& problem, const ga::GaSettings& settings
   fs::create_directories(dir);
   const auto checkpoint = dir / "checkpoint.json";
   ga::GaState state;
-  std::ofstream timing(dir / "timing.csv", std::ios::app);  // generation, wall seconds (0 = the initial population)
+  const bool new_timing = !fs::exists(dir / "timing.csv");
+  std::ofstream timing(dir / "timing.csv", std::ios::app);  // appended to on --resume
+  if (new_timing) timing << "generation,wall_seconds\n";    // generation 0 = the initial population
   if (resume && fs::exists(checkpoint)) {
     state = read_ga_checkpoint(checkpoint);
     if (state.seed != seed)

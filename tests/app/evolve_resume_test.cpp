@@ -1,5 +1,5 @@
 // pdw evolve: an interrupted run resumed from its checkpoint writes the files an uninterrupted run
-// writes, byte for byte, whatever the thread count.
+// writes, byte for byte, whatever the thread count; its wall times go to timing.csv, appended to.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -30,6 +30,18 @@ TEST(PdwEvolve, ResumeAndThreadCountGiveTheSameFiles) {
   for (const char* f : {"evolution.csv", "best.json", "population.json", "checkpoint.json"})
     EXPECT_EQ(read(base / "straight" / f), read(base / "resumed" / f)) << f;
   EXPECT_NE(read(base / "straight" / "evolution.csv").find("\n3,"), std::string::npos);
+  // timing.csv: one header, then generations 0..3 once each, the resumed run appending to its file.
+  for (const char* run : {"straight", "resumed"}) {
+    std::istringstream timing(read(base / run / "timing.csv"));
+    std::string line;
+    std::getline(timing, line);
+    EXPECT_EQ(line, "generation,wall_seconds") << run;
+    for (int g = 0; g <= 3; ++g) {
+      ASSERT_TRUE(std::getline(timing, line)) << run;
+      EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(g)) << run;
+    }
+    EXPECT_FALSE(std::getline(timing, line)) << run << ": " << line;
+  }
   fs::remove_all(base);
 }
 
