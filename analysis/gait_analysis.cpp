@@ -70,7 +70,7 @@ GaitReport analyse_gait(const GaitSeries& series, const StepMap* map, const Anal
   r.outcome = series.fell ? GaitOutcome::fell
               : r.period > 0 ? GaitOutcome::periodic
                              : GaitOutcome::not_periodic;
-  r.noise_floor = noise_floor(x, r.period, settings.tail_steps);
+  r.noise_floor = noise_floor(x, r.period > 0 ? r.period : nearest_period(r.tail_spreads), settings.tail_steps);
   if (r.period > 0) r.transient_steps = transient_length(x, r.period, settings.transient_tolerance);
   // A walk that never settles is transient throughout: its return-map points are not "converged".
   r.return_map = return_map(series, r.period > 0 ? r.transient_steps : std::numeric_limits<int>::max());

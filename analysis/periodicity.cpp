@@ -26,6 +26,13 @@ int detect_period(const std::vector<Eigen::VectorXd>& x, const AnalysisSettings&
   return 0;
 }
 
+int nearest_period(const std::vector<double>& tail_spreads) {
+  int best = 1;
+  for (int k = 2; k <= static_cast<int>(tail_spreads.size()); ++k)
+    if (tail_spreads[k - 1] < tail_spreads[best - 1]) best = k;
+  return best;
+}
+
 int transient_length(const std::vector<Eigen::VectorXd>& x, int period, double tolerance) {
   if (period < 1 || x.empty()) return -1;
   const int last = static_cast<int>(x.size()) - 1;

@@ -27,13 +27,18 @@ int tail_comparisons(int k, const AnalysisSettings& settings);
 // 0 if none.
 int detect_period(const std::vector<Eigen::VectorXd>& x, const AnalysisSettings& settings);
 
+// The lag k (1-based index into `tail_spreads`, the tail spreads for k = 1, 2, ...) at which a gait
+// with no period comes closest to repeating; ties go to the shortest.  1 when the list is empty.
+int nearest_period(const std::vector<double>& tail_spreads);
+
 // Number of leading states before every later state stays within `tolerance` of the limit
 // cycle, taken as the last `period` states of the sequence (matched by phase).  Returns -1 when
 // period < 1 or the sequence is empty.
 int transient_length(const std::vector<Eigen::VectorXd>& x, int period, double tolerance);
 
 // The spread at which the orbit stops converging: the median of the last `tail` k-step
-// differences (k = period, or 1 for a gait with no period).  For a converged limit cycle it is
+// differences (k = period; analyse_gait passes a gait with no period its nearest k, the lag of its
+// smallest tail spread).  For a converged limit cycle it is
 // the integration noise; for a bounded, nearly periodic gait it is the size of its wandering.
 double noise_floor(const std::vector<Eigen::VectorXd>& x, int period, int tail);
 

@@ -1,4 +1,5 @@
 #include "analysis/verdict.hpp"
+#include "analysis/periodicity.hpp"
 
 #include <cmath>
 #include <complex>
@@ -26,9 +27,7 @@ std::string multiplier_text(std::complex<double> v) {
 void add_period_reasons(const GaitReport& r, std::vector<std::string>& reasons) {
   const auto& s = r.settings;
   if (r.outcome == GaitOutcome::not_periodic) {
-    int best = 1;
-    for (int k = 1; k <= static_cast<int>(r.tail_spreads.size()); ++k)
-      if (r.tail_spreads[k - 1] < r.tail_spreads[best - 1]) best = k;
+    const int best = nearest_period(r.tail_spreads);
     reasons.push_back("not periodic: no k <= " + std::to_string(s.max_period) + " with |x(n+k) - x(n)| <= " +
                       number(s.periodicity_tolerance) + " over the last max(" + std::to_string(s.tail_steps) +
                       ", 2k) steps (smallest spread " + number(r.tail_spreads[best - 1]) + " at k = " +

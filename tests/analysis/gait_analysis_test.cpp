@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis/gtest_periodicity.hpp"
+#include "analysis/periodicity.hpp"
 #include "analysis/verdict.hpp"
 
 namespace pdw::analysis {
@@ -125,6 +126,25 @@ TEST(GaitAnalysis, ABoundedWanderingGaitIsNotPeriodic) {
   const auto v = periodicity_verdict(series, &rotation);
   EXPECT_EQ(v.outcome, GaitOutcome::not_periodic);
   EXPECT_NE(v.explanation().find("not periodic"), std::string::npos);
+}
+
+TEST(GaitAnalysis, ANearlyPeriodTwoGaitsNoiseFloorIsItsWanderNotItsAlternation) {
+  // x alternates by ±0.1 while (c, s) circles with radius 1e-3 at an irrational angle: nearly
+  // period 2, wandering by ~1e-3 every two steps, never repeating.
+  const StepMap map = [](const Eigen::VectorXd& x) {
+    const double a = std::sqrt(2.0);
+    StepOutcome o;
+    o.ok = true;
+    o.next = Eigen::Vector3d(-x(0), std::cos(a) * x(1) - std::sin(a) * x(2), std::sin(a) * x(1) + std::cos(a) * x(2));
+    o.period = 1.0;
+    return o;
+  };
+  const auto r = analyse_gait(iterate_step_map(map, Eigen::Vector3d(0.1, 1e-3, 0.0), 60, {"x", "c", "s"}), nullptr, {});
+  EXPECT_EQ(r.outcome, GaitOutcome::not_periodic);
+  EXPECT_GT(r.tail_spreads[0], 0.19);               // one step: the alternation
+  EXPECT_EQ(nearest_period(r.tail_spreads) % 2, 0);  // the gait comes closest to repeating at an even lag
+  EXPECT_GT(r.noise_floor, 1e-5);
+  EXPECT_LT(r.noise_floor, 3e-3);
 }
 
 TEST(GaitAnalysis, InconsistentSeriesAndBadSettingsThrow) {
