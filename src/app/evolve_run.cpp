@@ -111,12 +111,12 @@ Choice choose_robust(const evolve::WalkerProblem& problem, const ga::GaState& st
     if (seen.size() >= std::max<std::size_t>(config.robustness_candidates, 1)) break;
     if (std::find(seen.begin(), seen.end(), ind->genes) != seen.end()) continue;
     seen.push_back(ind->genes);
-    const auto cached = cache ? cache->find(ind->genes) : RobustnessCache::iterator{};
-    const auto report = cache && cached != cache->end()
-                            ? cached->second
-                            : evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim,
-                                                       config.robustness, config.threads);
-    if (cache) cache->emplace(ind->genes, report);
+    const auto check = [&] {
+      return evolve::check_robustness(problem.walker(ind->genes), problem.settings().sim, config.robustness, config.threads);
+    };
+    RobustnessCache::iterator hit;
+    if (cache && (hit = cache->find(ind->genes)) == cache->end()) hit = cache->emplace(ind->genes, check()).first;
+    const evolve::RobustnessReport report = cache ? hit->second : check();
     if (seen.size() == 1) c = {ind->genes, ind->evaluation.fitness, report, false, 0, 0};
     if (report.passed) {
       c.genes = ind->genes;

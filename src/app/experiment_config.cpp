@@ -242,12 +242,10 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     r.numbers(*t, "curriculum.", "slopes", c.curriculum.slopes, -1.5, 1.5, "slopes in radians, e.g. [0.05, 0.075, 0.1]");
     r.numbers(*t, "curriculum.", "push_max", c.curriculum.push_max, 0.0, push_gene.hi, "pushes in rad/s");
     r.numbers(*t, "curriculum.", "theta_max", c.curriculum.theta_max, 0.3, 1.5, "angles in radians");
-    for (const char* key : {"push_max", "theta_max"}) {
-      const auto& v = std::string(key) == "push_max" ? c.curriculum.push_max : c.curriculum.theta_max;
-      if (!v.empty() && v.size() != c.curriculum.slopes.size())
-        r.fail(std::string("curriculum.") + key, "has " + std::to_string(v.size()) + " entries, expected one per slope (" +
+    for (const auto& [key, bounds] : {std::pair{"push_max", &c.curriculum.push_max}, std::pair{"theta_max", &c.curriculum.theta_max}})
+      if (!bounds->empty() && bounds->size() != c.curriculum.slopes.size())
+        r.fail(std::string("curriculum.") + key, "has " + std::to_string(bounds->size()) + " entries, expected one per slope (" +
                                                      std::to_string(c.curriculum.slopes.size()) + ")");
-    }
     if (!c.curriculum.push_max.empty() && !c.problem.evolve_push)
       r.fail("curriculum.push_max", "needs walker.evolve_push = true (it bounds the evolved push)");
     r.integer(*t, "curriculum.", "generations_per_slope", c.curriculum.generations_per_slope, 1, 10000000);
