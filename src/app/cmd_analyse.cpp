@@ -39,6 +39,7 @@ struct Options {
   bool roughness = false;
   bool full_state = false;
   bool no_impact_steps = false;
+  double coulomb_friction = pdw::SimSettings{}.coulomb_friction;
 };
 
 struct Walk {
@@ -76,6 +77,7 @@ Walk walker_walk(const Options& o) {
   pdw::SimSettings sim;
   sim.dt = o.dt;
   sim.impact_steps = sim.persistent_contacts = !o.no_impact_steps;
+  sim.coulomb_friction = o.coulomb_friction;
   analysis::GaitSeries full = evolve::walker_gait_series(file.walker, sim, o.steps, evolve::WalkerCoordinates::full_state);
   const bool released = evolve::heel_strikes_release_stance_knee(full, full.steps() / 2);
   const auto coordinates = o.full_state || released ? evolve::WalkerCoordinates::full_state : evolve::WalkerCoordinates::section;
@@ -165,6 +167,8 @@ void add(CLI::App& app) {
                                                       "Periodicity and transient tolerance (default 1e-6)"));
   cmd->add_option("--out", options->out, "Folder for gait.json and return_map.csv (default: gait.json to stdout)");
   pdw::app::add_setting_flag(*cmd, "--dt", options->dt, pdw::app::field_setting("sim.dt", "Integration step of the ODE walker"));
+  pdw::app::add_setting_flag(*cmd, "--coulomb-friction", options->coulomb_friction,
+                             pdw::app::field_setting("sim.coulomb_friction", "ODE walker: friction of the feet, 0 = unbounded, else Coulomb's mu"));
   cmd->add_flag("--allow-out-of-range", options->allow_out_of_range, "Accept genes outside the paper's ranges");
   cmd->add_flag("--assert-periodic", options->assert_periodic, "Exit 1 unless the gait is periodic and stable");
   cmd->add_flag("--roughness", options->roughness,

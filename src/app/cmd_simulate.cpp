@@ -21,6 +21,7 @@ struct Options {
   double sample_interval = 0.01;
   bool plain_stepping = false;
   bool no_impact_steps = false;
+  double coulomb_friction = pdw::SimSettings{}.coulomb_friction;
   bool allow_out_of_range = false;
   std::string model = "ode";
 };
@@ -62,6 +63,7 @@ void run(const Options& o) {
   s.max_time = o.seconds.value_or(o.steps > 0 ? 0.0 : 60.0);
   s.locate_impacts = !o.plain_stepping;
   s.impact_steps = s.persistent_contacts = !o.no_impact_steps;
+  s.coulomb_friction = o.coulomb_friction;
   s.sample_interval = o.out.empty() ? 0.0 : o.sample_interval;
   const auto t0 = std::chrono::steady_clock::now();
   const Simulated sim = simulate(o, s);
@@ -93,6 +95,8 @@ void add(CLI::App& app) {
   pdw::app::add_setting_flag(*cmd, "--seconds", opt->seconds,
                              pdw::app::number_setting(0, 1e7, "time units", "Stop after this much simulated time (0 = no limit; default 60, no limit when --steps is given)"));
   pdw::app::add_setting_flag(*cmd, "--dt", opt->dt, pdw::app::field_setting("sim.dt", "Integration step"));
+  pdw::app::add_setting_flag(*cmd, "--coulomb-friction", opt->coulomb_friction,
+                             pdw::app::field_setting("sim.coulomb_friction", "ODE walker: friction of the feet, 0 = unbounded, else Coulomb's mu"));
   cmd->add_option("--out", opt->out, "Write summary.json, trajectory.csv and events.csv into this folder "
                                      "(without it the summary is printed)");
   pdw::app::add_setting_flag(*cmd, "--sample-interval", opt->sample_interval,

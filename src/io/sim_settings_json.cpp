@@ -10,6 +10,7 @@ nlohmann::json to_json(const SimSettings& s) {
           {"align_steps_to_impacts", s.align_steps_to_impacts},
           {"impact_steps", s.impact_steps},
           {"persistent_contacts", s.persistent_contacts},
+          {"coulomb_friction", s.coulomb_friction},
           {"fall_fraction", s.fall_fraction},
           {"hip_rise_limit", s.hip_rise_limit},
           {"stall_time", s.stall_time},

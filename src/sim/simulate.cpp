@@ -35,6 +35,8 @@ void validate(const SimSettings& s) {
   const auto finite_at_least = [](double v, double lo) { return std::isfinite(v) && v >= lo; };
   require(std::isfinite(s.dt) && s.dt > 0, "dt", s.dt, "a finite number > 0");
   require(finite_at_least(s.max_time, 0), "max_time", s.max_time, "a finite number >= 0 (0 = no limit)");
+  require(finite_at_least(s.coulomb_friction, 0), "coulomb_friction", s.coulomb_friction,
+          "a finite number >= 0 (0 = unbounded friction)");
   require(s.max_steps >= 0, "max_steps", s.max_steps, "a whole number >= 0 (0 = no limit)");
   require(finite_at_least(s.sample_interval, 0), "sample_interval", s.sample_interval, "a finite number >= 0 (0 = none)");
   require(finite_at_least(s.scene_interval, 0), "scene_interval", s.scene_interval, "a finite number >= 0 (0 = none)");

@@ -65,7 +65,7 @@ struct WalkerSim::Impl {
   unsigned judged = 0;
 
   Impl(const Walker& w, const SimSettings& s)
-      : walker(w), settings(s), bodies(world, w, contact) {
+      : walker(w), settings(s), contact{.coulomb_friction = s.coulomb_friction}, bodies(world, w, contact) {
     // Both build on located impacts: unlocated, a landing is found 1e-4 deep and the scheme that
     // holds resting contacts at depth 0 has nothing to stand on.
     settings.impact_steps = settings.impact_steps && settings.locate_impacts;

@@ -23,6 +23,7 @@ evolve::WalkerProblemSettings unusual_settings() {
   s.sim.align_steps_to_impacts = false;
   s.sim.impact_steps = false;
   s.sim.persistent_contacts = false;
+  s.sim.coulomb_friction = 123.5;
   s.sim.fall_fraction = 0.6;
   s.sim.hip_rise_limit = 1.7;
   s.sim.stall_time = 9;
@@ -44,6 +45,7 @@ TEST(WalkerProblemBytes, EveryMemberRoundTripsBitForBit) {
   EXPECT_EQ(back.sim.dt, s.sim.dt);
   EXPECT_EQ(back.sim.scene_interval, s.sim.scene_interval);
   EXPECT_TRUE(back.sim.box_contact_is_fall);
+  EXPECT_EQ(back.sim.coulomb_friction, 123.5);
   ASSERT_EQ(back.stages.size(), 2u);
   EXPECT_EQ(back.stages[1].max_steps, 7);
   EXPECT_EQ(back.stages[1].weights.rho, 1e-300);

@@ -46,7 +46,7 @@ void set_body_mass(dBodyID body, const MassProperties& p) {
 }  // namespace
 
 WalkerBodies::WalkerBodies(World& world, const Walker& walker, const ContactSettings& contact)
-    : walker_(walker) {
+    : walker_(walker), coulomb_friction_(contact.coulomb_friction) {
   const Genes& g = walker.genes;
   const dWorldID w = world.id();
   gravity_ = {0.0, walker.gravity * std::sin(walker.slope), -walker.gravity * std::cos(walker.slope)};
@@ -218,9 +218,15 @@ void WalkerBodies::canonicalise_quaternions() {
 int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<FootGround, 2>& feet, double depth_rate) {
   int box_contacts = 0;
   const dWorldID w = dBodyGetWorld(legs_[0].thigh);
-  // Infinite friction, no bounce: plastic, no-slip impacts (section 2).
+  // No bounce: plastic impacts (section 2).  Friction unbounded (no slip, section 2), or Coulomb's:
+  // the friction pyramid bounds each tangential row by mu times the normal row's force.
   auto attach = [&](dContact& contact, dBodyID body) {
-    contact.surface.mu = dInfinity;
+    if (coulomb_friction_ > 0.0) {
+      contact.surface.mode |= dContactApprox1;
+      contact.surface.mu = coulomb_friction_;
+    } else {
+      contact.surface.mu = dInfinity;
+    }
     const dJointID j = dJointCreateContact(w, group, &contact);
     dJointAttach(j, body, nullptr);
   };

@@ -25,6 +25,7 @@ struct ContactSettings {
   double cfm = 1e-10;
   double knee_stop_erp = 0.0;   // the knee stop stops velocity, it does not push back position error
   double knee_stop_cfm = 0.0;
+  double coulomb_friction = 0.0;  // 0: unbounded friction; > 0: Coulomb's coefficient (SimSettings)
 };
 
 class WalkerBodies {
@@ -102,6 +103,7 @@ class WalkerBodies {
     dJointID knee = nullptr;
   };
   const Walker walker_;
+  const double coulomb_friction_;
   std::array<Leg, 2> legs_;
   Geom ground_;
   dJointID hip_ = nullptr;
