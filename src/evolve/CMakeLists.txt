@@ -21,7 +21,8 @@ add_library(pdw_evolve STATIC
   evolution_run.cpp
   resume_check.cpp
   walker_sweep.cpp
-  walker_analysis.cpp)
+  walker_analysis.cpp
+  crosscheck.cpp)
 target_include_directories(pdw_evolve PUBLIC ${PDW_SOURCE_ROOT}/src)
 target_link_libraries(pdw_evolve PUBLIC pdw_experiment pdw_ga pdw_sim pdw_kneed pdw_analysis pdw_model pdw_core)
 pdw_install_library(pdw_experiment)
