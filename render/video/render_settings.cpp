@@ -1,6 +1,6 @@
 #include "render/video/render_settings.hpp"
 
-#include <charconv>
+#include "core/number_text.hpp"
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,10 +13,7 @@ void require(bool ok, const std::string& field, const std::string& value, const 
 }
 
 // The shortest text that reads back as `v` (1e+308, not std::to_string's 309 digits).
-std::string text(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
+std::string text(double v) { return message_text(v); }
 
 }  // namespace
 

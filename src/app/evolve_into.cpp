@@ -6,6 +6,7 @@
 
 #include "app/mpi_launch.hpp"
 #include "app/progress.hpp"
+#include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
 
 namespace pdw::app {
@@ -16,7 +17,7 @@ std::string progress_line(const evolve::GenerationProgress& p) {
   std::ostringstream s;
   s << std::setprecision(4) << (p.phase.empty() ? "" : p.phase + " ") << "gen " << p.state.generation << "/"
     << p.generations << "  stage " << h.stage_name << "  best " << h.best << "  mean " << h.mean << "  best steps "
-    << (h.best_metrics.empty() ? 0 : static_cast<int>(h.best_metrics[0])) << "  " << std::setprecision(3)
+    << evolve::best_steps(p.state) << "  " << std::setprecision(3)
     << p.evaluations_per_second << " evals/s  ETA " << static_cast<int>(p.eta_seconds) << " s";
   return s.str();
 }

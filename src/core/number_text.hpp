@@ -5,6 +5,7 @@
 //   shortest_text     config files, gnuplot data, messages: the shortest text that reads back to
 //                     the same double ("0.1", "1e-06"); nothing for NaN and infinities
 //   significant_text  for a reader (reports, verdicts, video tags): `digits` significant digits
+//   message_text      error messages: shortest_text, and "nan", "inf", "-inf" for the rest
 // (JSON values go through nlohmann, which prints the shortest form: io/json_numbers.hpp.)
 
 #include <charconv>
@@ -31,6 +32,8 @@ inline std::optional<std::string> shortest_text(double v) {
   if (ec != std::errc{}) return std::nullopt;  // cannot happen with 32 characters
   return std::string(buf, end);
 }
+
+inline std::string message_text(double v) { return shortest_text(v).value_or(exact_text(v)); }
 
 inline std::string significant_text(double v, int digits) {
   std::ostringstream s;

@@ -5,6 +5,7 @@
 #include "evolve/final_step.hpp"
 #include "evolve/resume_check.hpp"
 #include "evolve/seeding.hpp"
+#include "evolve/walker_metrics.hpp"
 #include "evolve/slope_curriculum.hpp"
 #include "ga/algorithm.hpp"
 
@@ -33,10 +34,7 @@ EvolveOutcome run_evolution(const ExperimentConfig& config, RunStore& store, con
   const WalkerProblem problem(config.problem);
   ga::validate(config.ga, problem);
   const auto evaluator = make_evaluator(options, problem, config.threads);
-  const auto goal_reached = [&](const ga::GaState& s) {
-    const auto& best = s.history.back().best_metrics;
-    return config.goal_steps > 0 && !best.empty() && static_cast<int>(best[0]) >= config.goal_steps;
-  };
+  const auto goal_reached = [&](const ga::GaState& s) { return config.goal_steps > 0 && best_steps(s) >= config.goal_steps; };
   const ga::GaState state = run_phase(problem, config.ga, *evaluator, store, "", config.seed, options, [&] {
     return first_population(problem, config, *evaluator, nullptr, problem.bounds());
   }, goal_reached);

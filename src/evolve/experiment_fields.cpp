@@ -91,8 +91,8 @@ std::vector<ConfigField> make_config_fields() {
   f.push_back(numbers<C>("walker.slope_offsets", [](auto& c) -> auto& { return c.problem.slope_offsets; }, -0.5, 0.5, "rad",
                          "simulate each genome at slope + each offset; fitness = their mean, steps = the fewest"));
   f.back().paper = std::vector<double>{0.0};
-  f.push_back(number<C>("walker.theta_max", [](auto& c) -> auto& { return c.problem.theta_max; }, gene_table[10].hi, 1.5,
-                        gene_table[10].hi, "rad", "theta's upper bound (footnote 6: \"this range is too small\")"));
+  f.push_back(number<C>("walker.theta_max", [](auto& c) -> auto& { return c.problem.theta_max; }, theta_gene.hi, 1.5,
+                        theta_gene.hi, "rad", "theta's upper bound (footnote 6: \"this range is too small\")"));
   f.push_back({"walker.start_from",
                {SettingType::walker_files, 0, 0, 0, 0, {}, "",
                 "generation 0 = these walkers and mutated clones of them in turn (paths relative to this file; their "
@@ -159,7 +159,7 @@ std::vector<ConfigField> make_config_fields() {
                          "evolve at each slope in turn (empty = off)"));
   f.push_back(numbers<C>("curriculum.push_max", [](auto& c) -> auto& { return c.curriculum.push_max; }, 0.0, push_gene.hi,
                          "rad/s", "the evolved push's upper bound at each slope (empty = walker.push_max)"));
-  f.push_back(numbers<C>("curriculum.theta_max", [](auto& c) -> auto& { return c.curriculum.theta_max; }, gene_table[10].hi,
+  f.push_back(numbers<C>("curriculum.theta_max", [](auto& c) -> auto& { return c.curriculum.theta_max; }, theta_gene.hi,
                          1.5, "rad", "theta's upper bound at each slope (empty = walker.theta_max)"));
   f.push_back(integer<C>("curriculum.generations_per_slope", [](auto& c) -> auto& { return c.curriculum.generations_per_slope; },
                          1, many, 20, "", "give up at a slope after this many generations"));

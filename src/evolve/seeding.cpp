@@ -34,7 +34,7 @@ ga::GaState first_population(const WalkerProblem& problem, const ExperimentConfi
       if (!(genome[i] >= allowed.lo[i] && genome[i] <= allowed.hi[i])) {
         std::ostringstream s;
         s << "walker.start_from '" << start.path.string() << "': "
-          << (i < gene_count ? std::string(gene_table[i].name) : std::string("initial_push")) << " = " << genome[i]
+          << problem.genes()[i].info.name << " = " << genome[i]
           << " lies outside this run's range [" << allowed.lo[i] << ", " << allowed.hi[i] << "]";
         throw std::runtime_error(s.str());
       }

@@ -9,15 +9,11 @@
 #include "evolve/evolution_run.hpp"
 #include "evolve/final_step.hpp"
 #include "evolve/seeding.hpp"
+#include "evolve/walker_metrics.hpp"
 #include "evolve/winner.hpp"
 
 namespace pdw::evolve {
 namespace {
-
-int best_steps(const ga::GaState& s) {
-  const auto& h = s.history.back();
-  return h.best_metrics.empty() ? 0 : static_cast<int>(h.best_metrics[0]);
-}
 
 // The config of step i: its slope and bounds, and its generations.
 ExperimentConfig step_config(const ExperimentConfig& config, std::size_t i) {

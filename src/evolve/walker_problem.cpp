@@ -7,22 +7,21 @@
 
 namespace pdw::evolve {
 
-WalkerProblem::WalkerProblem(WalkerProblemSettings settings) : settings_(std::move(settings)) {
+WalkerProblem::WalkerProblem(WalkerProblemSettings settings)
+    : settings_(std::move(settings)), genes_(genome_genes(settings_.evolve_push)) {
   if (settings_.stages.empty()) throw std::invalid_argument("walker problem: at least one stage simulation is needed");
   if (settings_.slope_offsets.empty()) throw std::invalid_argument("walker problem: slope_offsets must hold at least one offset");
 }
 
-std::size_t WalkerProblem::dimension() const { return gene_count + (settings_.evolve_push ? 1 : 0); }
+std::size_t WalkerProblem::dimension() const { return genes_.size(); }
 
 ga::Bounds WalkerProblem::bounds() const {
   ga::Bounds b;
-  for (const auto& g : gene_table) {
-    b.lo.push_back(g.lo);
-    b.hi.push_back(g.name == "theta" ? settings_.theta_max : g.hi);
-  }
-  if (settings_.evolve_push) {
-    b.lo.push_back(push_gene.lo);
-    b.hi.push_back(settings_.push_max);
+  for (const auto& g : genes_) {
+    b.lo.push_back(g.info.lo);
+    b.hi.push_back(g.info.name == theta_gene.name  ? settings_.theta_max
+                   : g.info.name == push_gene.name ? settings_.push_max
+                                                   : g.info.hi);
   }
   return b;
 }
@@ -34,21 +33,18 @@ std::vector<std::string> WalkerProblem::outcome_names() const {
 void WalkerProblem::prepare_thread() const { prepare_simulation_thread(); }
 
 Walker WalkerProblem::walker(std::span<const double> genes) const {
-  std::array<double, gene_count> a{};
-  std::copy_n(genes.begin(), gene_count, a.begin());
   Walker w;
-  w.genes = genes_from_array(a);
   w.slope = settings_.slope;
   w.gravity = settings_.gravity;
   w.options.stance_knee_latch = settings_.stance_knee_latch;
-  w.options.initial_push = settings_.evolve_push ? genes[gene_count] : settings_.fixed_push;
+  w.options.initial_push = settings_.fixed_push;  // unless the genome carries the push
+  for (std::size_t i = 0; i < genes_.size(); ++i) genes_[i].in(w) = genes[i];
   return w;
 }
 
 std::vector<double> WalkerProblem::genome(const Walker& walker) const {
-  const auto a = to_array(walker.genes);
-  std::vector<double> g(a.begin(), a.end());
-  if (settings_.evolve_push) g.push_back(walker.options.initial_push);
+  std::vector<double> g;
+  for (const auto& gene : genes_) g.push_back(gene.of(walker));
   return g;
 }
 
@@ -63,7 +59,8 @@ SimSettings WalkerProblem::stage_sim(int parameter) const {
 }
 
 double WalkerProblem::cost_hint(const ga::Evaluation& previous) const {
-  return previous.metrics.size() > 2 ? previous.metrics[2] : 0.0;
+  const auto m = WalkerMetrics::from(previous.metrics);
+  return m ? m->sim_time : 0.0;
 }
 
 ga::Evaluation WalkerProblem::evaluate(std::span<const double> genes, const ga::EvaluationContext& context) const {
@@ -83,7 +80,7 @@ ga::Evaluation WalkerProblem::evaluate(std::span<const double> genes, const ga::
     if (!e.failed && (failed || !reported || r.steps < reported->steps)) reported = r;
     e.failed = e.failed || failed;
   }
-  e.metrics = {static_cast<double>(reported->steps), reported->distance, sim_time};
+  e.metrics = WalkerMetrics{static_cast<double>(reported->steps), reported->distance, sim_time}.values();
   e.outcome = static_cast<int>(reported->outcome);
   e.fitness = fitness_sum / static_cast<double>(settings_.slope_offsets.size());
   return e;

@@ -1,17 +1,18 @@
 #pragma once
 // The walker as a GA problem (the experiment layer): genome -> walker -> simulation -> equation 2.
-// Genes are section 5.1's eleven, optionally followed by the initial push (a 12th gene).  Each
+// Genes are section 5.1's eleven, then the initial push when it is evolved (model/walker_genes.hpp).  Each
 // curriculum stage (section 5.3) selects, through its parameter, a simulated time or step limit
 // and the weights α, β, γ, μ.  Blow-ups and ODE errors are failures (scored worst by the GA);
-// falls and stalls are scored normally by equation 2, as in the paper.  Metrics: steps, distance
-// and simulated time (summed over slope offsets).
+// falls and stalls are scored normally by equation 2, as in the paper.  Metrics: WalkerMetrics.
 
 #include <string>
 #include <vector>
 
 #include "evolve/fitness.hpp"
+#include "evolve/walker_metrics.hpp"
 #include "ga/problem.hpp"
 #include "model/walker.hpp"
+#include "model/walker_genes.hpp"
 #include "sim/simulate.hpp"
 
 namespace pdw::evolve {
@@ -25,7 +26,7 @@ struct StageSimulation {
 struct WalkerProblemSettings {
   double slope = 0.2974;
   double gravity = 0.5099;
-  bool evolve_push = false;       // add the initial push as a 12th gene
+  bool evolve_push = false;       // the genome carries the initial push too
   double theta_max = 0.3;         // θ's upper bound (the paper's 0.3; its footnote 6 says too small)
   bool stance_knee_latch = false;
   double fixed_push = 0.0;        // the push when it is not evolved
@@ -45,7 +46,7 @@ class WalkerProblem final : public ga::Problem {
   std::size_t dimension() const override;
   ga::Bounds bounds() const override;
   ga::Evaluation evaluate(std::span<const double> genes, const ga::EvaluationContext& context) const override;
-  std::vector<std::string> metric_names() const override { return {"steps", "distance", "sim_time"}; }
+  std::vector<std::string> metric_names() const override { return WalkerMetrics::names(); }
   std::vector<std::string> outcome_names() const override;
   void prepare_thread() const override;
   // A genome costs about what its parent cost: the simulated time of its evaluation.
@@ -56,9 +57,12 @@ class WalkerProblem final : public ga::Problem {
   std::vector<double> genome(const Walker& walker) const;
   SimSettings stage_sim(int parameter) const;
   const WalkerProblemSettings& settings() const { return settings_; }
+  // The genes of a genome, in its order.
+  const std::vector<WalkerGene>& genes() const { return genes_; }
 
  private:
   WalkerProblemSettings settings_;
+  std::vector<WalkerGene> genes_;
 };
 
 }  // namespace pdw::evolve

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/number_text.hpp"
 #include "ga/operators.hpp"
 #include "ga/statistics.hpp"
 
@@ -114,11 +115,7 @@ GaState evaluate_start(const GaSettings& s, GaState state, Rng& rng, Evaluator& 
   return state;
 }
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return exact_text(v); }  // the bits, as in checkpoints
 
 std::vector<double> random_genome(const Bounds& b, Rng& rng) {
   std::vector<double> genes(b.lo.size());

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/number_text.hpp"
+
 namespace pdw::ga {
 
 GaSettings refinement_settings(int stage_parameter, std::size_t generations) {
@@ -28,11 +30,7 @@ namespace {
   throw std::invalid_argument("GA settings: " + field + " = " + value + ", expected " + expected);
 }
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return exact_text(v); }  // the bits, as in checkpoints
 
 void check_probability(const std::string& field, double p) {
   if (!(p >= 0.0 && p <= 1.0)) bad(field, num(p), "a probability in [0, 1]");

@@ -61,7 +61,7 @@ WalkerFile parse_walker(const std::string& text, const std::string& source, bool
   }
   if (doc.contains("theta_max")) {
     out.theta_max = number(doc, "theta_max", source, "");
-    if (!(out.theta_max >= gene_table[10].hi && out.theta_max <= 1.5))
+    if (!(out.theta_max >= theta_gene.hi && out.theta_max <= 1.5))
       fail(source, "'theta_max' is " + shown(doc["theta_max"]) + ", expected a number in [0.3, 1.5]");
   }
   for (const auto& v : gene_range_violations(out.walker, out.theta_max)) {
@@ -93,7 +93,7 @@ json walker_to_json(const Walker& walker) {
 void save_walker_file(const std::filesystem::path& path, const Walker& walker, double theta_max,
                       const json& provenance, const json& report) {
   json doc = walker_to_json(walker);
-  if (theta_max != gene_table[10].hi) doc["theta_max"] = theta_max;
+  if (theta_max != theta_gene.hi) doc["theta_max"] = theta_max;
   if (!provenance.is_null()) doc["provenance"] = provenance;
   if (!report.is_null()) doc["report"] = report;
   write_file_atomically(path, doc.dump(2) + "\n");

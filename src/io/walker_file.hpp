@@ -26,7 +26,7 @@ struct WalkerFileError : std::runtime_error {
 
 struct WalkerFile {
   Walker walker;
-  double theta_max = gene_table[10].hi;
+  double theta_max = theta_gene.hi;
   nlohmann::json provenance;   // null when absent
   nlohmann::json report;       // null when absent
   std::vector<std::string> warnings;  // out-of-range genes when they are allowed

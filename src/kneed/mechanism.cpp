@@ -2,17 +2,15 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/number_text.hpp"
 
 namespace pdw::kneed {
 namespace {
 
 [[noreturn]] void bad(const std::string& field, double value, const std::string& expected) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "mechanism: " << field << " = " << value << ", expected " << expected;
-  throw std::invalid_argument(s.str());
+  throw std::invalid_argument("mechanism: " + field + " = " + exact_text(value) + ", expected " + expected);
 }
 
 void check_segment(const std::string& name, const Segment& s) {

@@ -1,35 +1,23 @@
 #include "model/gene_check.hpp"
 
-#include <charconv>
+#include "core/number_text.hpp"
+#include "model/walker_genes.hpp"
 
 namespace pdw {
-
-namespace {
-// Shortest text that reads back as the same double: 0.1, not 0.10000000000000001.
-std::string shortest(double v) {
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::string(buf, end);
-}
-}  // namespace
-
 std::string GeneRangeViolation::message() const {
-  return "gene '" + gene + "' = " + shortest(value) + " is outside its range [" + shortest(lo) + ", " +
-         shortest(hi) + "]";
+  return "gene '" + gene + "' = " + message_text(value) + " is outside its range [" + message_text(lo) + ", " +
+         message_text(hi) + "]";
 }
 
 std::vector<GeneRangeViolation> gene_range_violations(const Walker& walker, double theta_max) {
   std::vector<GeneRangeViolation> out;
-  const auto values = to_array(walker.genes);
-  for (std::size_t i = 0; i < gene_count; ++i) {
-    const auto& info = gene_table[i];
-    const double hi = info.name == "theta" ? theta_max : info.hi;
+  for (const auto& gene : genome_genes(true)) {
+    const auto& info = gene.info;
+    const double hi = info.name == theta_gene.name ? theta_max : info.hi;
+    const double value = gene.of(walker);
     // The negated test also catches NaN.
-    if (!(values[i] >= info.lo && values[i] <= hi)) out.push_back({std::string(info.name), values[i], info.lo, hi});
+    if (!(value >= info.lo && value <= hi)) out.push_back({std::string(info.name), value, info.lo, hi});
   }
-  const double push = walker.options.initial_push;
-  if (!(push >= push_gene.lo && push <= push_gene.hi))
-    out.push_back({std::string(push_gene.name), push, push_gene.lo, push_gene.hi});
   return out;
 }
 

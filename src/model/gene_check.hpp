@@ -17,6 +17,6 @@ struct GeneRangeViolation {
 };
 
 // `theta_max` widens θ's upper bound: the paper's footnote 6 finds its 0.3 too small.
-std::vector<GeneRangeViolation> gene_range_violations(const Walker& walker, double theta_max = gene_table[10].hi);
+std::vector<GeneRangeViolation> gene_range_violations(const Walker& walker, double theta_max = theta_gene.hi);
 
 }  // namespace pdw

@@ -1,6 +1,7 @@
 #pragma once
-// The walker's genome: the 11 mechanical genes of the paper's section 5.1, in its order, with
-// their ranges; plus the optional 12th gene (initial push) that pdw adds, off by default.
+// The walker's genes: the 11 mechanical genes of the paper's section 5.1, in its order, with
+// their ranges; plus the initial push that pdw adds (evolved only when asked).  Which genes a
+// genome carries, and where each lives in a Walker: model/walker_genes.hpp.
 
 #include <array>
 #include <cstddef>
@@ -46,7 +47,16 @@ inline constexpr std::array<GeneInfo, gene_count> gene_table{{
     {"theta", 0.0, 0.3},
 }};
 
-// The optional 12th gene: an initial angular velocity about the front foot, rad/s.
+// Where each of gene_table's genes lives in Genes, in the same order.
+inline constexpr std::array<double Genes::*, gene_count> gene_fields{
+    &Genes::sphere_radius, &Genes::sphere_density, &Genes::shank_density, &Genes::thigh_density,
+    &Genes::shank_depth,   &Genes::shank_width,    &Genes::shank_length,  &Genes::thigh_depth,
+    &Genes::thigh_width,   &Genes::thigh_length,   &Genes::theta};
+
+// θ, the start angle: its upper bound is a setting (the paper's footnote 6 finds 0.3 too small).
+inline constexpr const GeneInfo& theta_gene = gene_table[10];
+
+// The initial push: an angular velocity about the front foot at t = 0, rad/s (ModelOptions).
 inline constexpr GeneInfo push_gene{"initial_push", 0.0, 0.6};
 
 std::array<double, gene_count> to_array(const Genes& g);

@@ -1,6 +1,6 @@
 #include "sim/simulate.hpp"
 
-#include <charconv>
+#include "core/number_text.hpp"
 #include <cmath>
 #include <stdexcept>
 
@@ -23,9 +23,7 @@ struct Schedule {
 
 void require(bool ok, const char* name, double value, const char* expected) {
   if (ok) return;
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  throw std::invalid_argument(std::string("simulation settings: ") + name + " = " + std::string(text, end) +
+  throw std::invalid_argument(std::string("simulation settings: ") + name + " = " + message_text(value) +
                               ", expected " + expected);
 }
 

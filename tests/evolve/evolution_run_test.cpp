@@ -13,6 +13,7 @@
 #include "experiment_configs.hpp"
 #include "ga/state_fingerprint.hpp"
 #include "io/experiment_config_toml.hpp"
+#include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
 #include "memory_store.hpp"
 
@@ -202,7 +203,7 @@ TEST(EvolutionRun, TheGoalStopsTheRunOnceTheBestWalkerWalksThatFar) {
   pdw_test::MemoryStore store;
   run_evolution(config, store);
   EXPECT_EQ(store.last("").generation, 0u);
-  EXPECT_GE(store.last("").history.back().best_metrics[0], 2.0);
+  EXPECT_GE(best_steps(store.last("")), 2);
 }
 
 TEST(EvolutionRun, ARefinedWalkerThatIsNotRobustDoesNotReplaceTheGasBest) {

@@ -102,7 +102,7 @@ TEST(SlopeCurriculum, AStartWalkerAboveTheFirstStepsLoweredBoundIsClampedOntoIt)
   const Walker& seed = config.start_from[0].walker;
   ASSERT_GT(seed.genes.theta, 0.59);
   auto expected = genome_of(seed);
-  ASSERT_EQ(std::string(gene_table[10].name), "theta");
+  ASSERT_EQ(std::string(theta_gene.name), "theta");
   expected[10] = 0.59;
   EXPECT_EQ(store.generations.at("slope-0.05-theta-0.59").front().population[0].genes, expected);
 }

@@ -80,7 +80,8 @@ TEST(WalkerProblem, EvaluatesTheWalkerTheGenesDescribe) {
   SimSettings sim = p.stage_sim(0);
   const SimResult r = simulate(w, sim);
   EXPECT_EQ(e.fitness, fitness(r, s.stages[0].weights));
-  EXPECT_EQ(e.metrics[0], r.steps);
+  ASSERT_TRUE(WalkerMetrics::from(e.metrics));
+  EXPECT_EQ(WalkerMetrics::from(e.metrics)->steps, r.steps);
   EXPECT_GT(r.steps, 5);
   EXPECT_FALSE(e.failed);
   EXPECT_EQ(e.outcome, static_cast<int>(Outcome::walking));
@@ -98,11 +99,13 @@ TEST(WalkerProblem, SlopeOffsetsAverageTheFitnessAndReportTheFewestSteps) {
   const SimResult steep = simulate(w, p.stage_sim(0));
   ASSERT_GT(gentle.steps, steep.steps);
   EXPECT_EQ(e.fitness, (fitness(gentle, s.stages[0].weights) + fitness(steep, s.stages[0].weights)) / 2);
-  EXPECT_EQ(e.metrics[0], steep.steps);
-  EXPECT_EQ(e.metrics[1], steep.distance);
-  EXPECT_EQ(e.metrics[2], gentle.sim_time + steep.sim_time);
+  const auto m = WalkerMetrics::from(e.metrics);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->steps, steep.steps);
+  EXPECT_EQ(m->distance, steep.distance);
+  EXPECT_EQ(m->sim_time, gentle.sim_time + steep.sim_time);
   EXPECT_EQ(e.outcome, static_cast<int>(steep.outcome));
-  EXPECT_EQ(p.cost_hint(e), e.metrics[2]);  // a child costs what its parent's simulations took
+  EXPECT_EQ(p.cost_hint(e), m->sim_time);  // a child costs what its parent's simulations took
   EXPECT_EQ(p.genome(p.walker(genes)), genes);
 }
 
