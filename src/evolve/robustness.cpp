@@ -4,7 +4,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "core/parallel_for.hpp"
+#include "core/thread_pool.hpp"
+#include "model/walker_genes.hpp"
+#include "sim/simulation_thread.hpp"
 
 namespace pdw::evolve {
 namespace {
@@ -32,10 +34,7 @@ RobustnessCheck check_robustness(const Walker& walker, SimSettings sim, const Ro
   std::vector<Job> jobs{{"nominal", walker, sim}};
   for (double sign : {+1.0, -1.0}) {
     Walker w = walker;
-    auto a = to_array(w.genes);
-    for (double& g : a) g *= 1.0 + sign * settings.gene_tolerance;
-    w.genes = genes_from_array(a);
-    w.options.initial_push *= 1.0 + sign * settings.gene_tolerance;
+    for (const auto& gene : genome_genes(true)) gene.in(w) *= 1.0 + sign * settings.gene_tolerance;
     jobs.push_back({label("genes x", 1.0 + sign * settings.gene_tolerance), w, sim});
   }
   for (double sign : {+1.0, -1.0}) {
@@ -52,7 +51,8 @@ RobustnessCheck check_robustness(const Walker& walker, SimSettings sim, const Ro
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].sim.dt < jobs[b].sim.dt; });
   std::vector<SimResult> results(jobs.size());
-  parallel_for(jobs.size(), threads, [&](std::size_t k) { results[order[k]] = simulate(jobs[order[k]].walker, jobs[order[k]].sim); });
+  ThreadPool pool(threads == 0 ? 0 : std::min(threads, jobs.size()), {prepare_simulation_thread, {}});
+  pool.run(order, [&](std::size_t i) { results[i] = simulate(jobs[i].walker, jobs[i].sim); });
 
   RobustnessCheck report;
   report.nominal_steps = results[0].steps;

@@ -1,17 +1,13 @@
 #pragma once
-// The Evaluator on a fixed pool of std::threads.  Each worker calls problem.prepare_thread() once
-// when it starts and finish_thread() when the ThreadEvaluator is destroyed.  Jobs are taken in
-// the order the Evaluator gives (longest first) as threads free up.
+// The Evaluator on pdw's thread pool (core/thread_pool.hpp).  Each worker calls
+// problem.prepare_thread() once when it starts and finish_thread() when the ThreadEvaluator is
+// destroyed.  Jobs are taken in the order the Evaluator gives (longest first) as threads free up.
 
-#include <condition_variable>
 #include <cstddef>
-#include <cstdint>
-#include <mutex>
 #include <span>
-#include <string>
-#include <thread>
 #include <vector>
 
+#include "core/thread_pool.hpp"
 #include "ga/evaluator.hpp"
 
 namespace pdw::ga {
@@ -22,35 +18,16 @@ class ThreadEvaluator final : public Evaluator {
   // worker has run prepare_thread(); if one threw, stops the workers and throws
   // std::runtime_error with its message.
   ThreadEvaluator(const Problem& problem, std::size_t threads);
-  ~ThreadEvaluator() override;
 
-  std::size_t threads() const { return workers_.size(); }
+  std::size_t threads() const { return pool_.threads(); }
 
  protected:
   void run(std::span<const std::vector<double>* const> genomes, const EvaluationContext& context,
            std::span<Evaluation> out, std::span<const std::size_t> order) override;
 
  private:
-  void work();
-  void stop();
-  void run_jobs();
-
   CheckedEvaluation checked_;
-  std::vector<std::thread> workers_;
-  std::mutex mutex_;
-  std::condition_variable start_;
-  std::condition_variable done_;
-  std::uint64_t batch_ = 0;  // incremented for each run() call
-  bool stopping_ = false;
-  std::size_t prepared_ = 0;        // workers done with prepare_thread()
-  std::string prepare_error_;       // the first prepare_thread() failure
-  std::size_t busy_ = 0;     // workers still in the current batch
-  // The current batch (written by run() under the mutex before the batch starts).
-  std::span<const std::vector<double>* const> genomes_;
-  std::span<Evaluation> out_;
-  EvaluationContext context_;
-  std::span<const std::size_t> order_;  // job indices in the order they start
-  std::size_t next_job_ = 0;  // position in order_, guarded by mutex_
+  ThreadPool pool_;
 };
 
 }  // namespace pdw::ga
