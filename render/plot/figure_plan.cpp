@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "io/output_schema.hpp"
 #include "render/plot/csv_table.hpp"
 #include "render/plot/evolution_figures.hpp"
 #include "render/plot/gait_summary.hpp"
@@ -16,6 +17,11 @@
 
 namespace pdw::plot {
 namespace {
+
+namespace schema = io::schema;
+namespace return_map = schema::return_map;
+namespace trajectory = schema::trajectory;
+namespace evolution = schema::evolution;
 
 bool any_finite(const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
@@ -51,15 +57,15 @@ struct Planner {
     const std::string& src = table.source();
     if (table.rows() == 0) return skip("return maps: " + src + " has no rows");
     std::vector<bool> transient(table.rows(), false);
-    if (table.has("transient")) {
-      const auto flags = table.numbers("transient");
+    if (table.has(return_map::transient)) {
+      const auto flags = table.numbers(return_map::transient);
       for (std::size_t k = 0; k < flags.size(); ++k) transient[k] = flags[k] != 0.0;
     } else {
       warn(src + ": no column 'transient': every step drawn as converged");
     }
 
-    if (table.has("period_n") && table.has("period_n1")) {
-      ReturnMapData d{"step period", "", table.numbers("period_n"), table.numbers("period_n1"),
+    if (table.has(return_map::period_n) && table.has(return_map::period_n1)) {
+      ReturnMapData d{"step period", "", table.numbers(return_map::period_n), table.numbers(return_map::period_n1),
                       transient, {}, "limit cycle"};
       // The analyser gives no fixed point of the period; the last k converged pairs of a
       // period-k gait are the points of its cycle.
@@ -80,19 +86,19 @@ struct Planner {
       coordinates = gait->section_coordinates;
     } else {
       for (const auto& column : table.header()) {
-        if (column.size() > 3 && column.compare(column.size() - 3, 3, "_n1") == 0) {
-          const std::string base = column.substr(0, column.size() - 3);
-          if (base != "period" && table.has(base + "_n")) coordinates.push_back(base);
+        if (column.size() > 3 && column.ends_with(return_map::at_n1)) {
+          const std::string base = column.substr(0, column.size() - std::string_view(return_map::at_n1).size());
+          if (base + return_map::at_n != return_map::period_n && table.has(base + return_map::at_n)) coordinates.push_back(base);
         }
       }
     }
     for (std::size_t i = 0; i < coordinates.size(); ++i) {
       const std::string& c = coordinates[i];
-      if (!table.has(c + "_n") || !table.has(c + "_n1")) {
+      if (!table.has(c + return_map::at_n) || !table.has(c + return_map::at_n1)) {
         warn(src + ": no columns '" + c + "_n', '" + c + "_n1': no return map of " + c);
         continue;
       }
-      ReturnMapData d{c, "", table.numbers(c + "_n"), table.numbers(c + "_n1"), transient, {}, "fixed point"};
+      ReturnMapData d{c, "", table.numbers(c + return_map::at_n), table.numbers(c + return_map::at_n1), transient, {}, "fixed point"};
       if (gait && i < gait->fixed_point.size() && gait->section_coordinates.size() == coordinates.size()) {
         d.marks.push_back({gait->fixed_point[i], gait->fixed_point[i]});
       }
@@ -110,8 +116,8 @@ struct Planner {
       plan.figures.push_back(step_series_figure(
           names.take(name), StepSeries{quantity, unit, *values, gait->transient_steps}, options));
     };
-    one(gait->step_periods, "step_periods", "step period", "", "step_period");
-    one(gait->step_lengths, "step_lengths", "step length", "", "step_length");
+    one(gait->step_periods, schema::gait::step_periods, "step period", "", "step_period");
+    one(gait->step_lengths, schema::gait::step_lengths, "step length", "", "step_length");
   }
 
   void trajectory() {
@@ -119,17 +125,17 @@ struct Planner {
     const CsvTable table = CsvTable::parse(in.trajectory_csv->text, in.trajectory_csv->path);
     const std::string& src = table.source();
     if (table.rows() == 0) return skip("hip height, phase portraits: " + src + " has no rows");
-    if (!table.has("t")) return warn(src + ": no column 't': no trajectory figures");
-    const auto t = table.numbers("t");
+    if (!table.has(trajectory::time)) return warn(src + ": no column 't': no trajectory figures");
+    const auto t = table.numbers(trajectory::time);
 
     std::vector<double> strikes;
     if (in.events_csv) {
       const CsvTable events = CsvTable::parse(in.events_csv->text, in.events_csv->path);
-      if (events.has("t") && events.has("kind")) {
-        const auto et = events.numbers("t");
-        const auto kind = events.strings("kind");
+      if (events.has(schema::events::time) && events.has(schema::events::kind)) {
+        const auto et = events.numbers(schema::events::time);
+        const auto kind = events.strings(schema::events::kind);
         for (std::size_t k = 0; k < et.size(); ++k) {
-          if (kind[k] == "heel_strike") strikes.push_back(et[k]);
+          if (kind[k] == schema::events::heel_strike) strikes.push_back(et[k]);
         }
       } else {
         warn(events.source() + ": no columns 't', 'kind': heel strikes not marked");
@@ -137,8 +143,8 @@ struct Planner {
     }
 
     // Hip height is measured along the slope normal: z in the simulation's world frame.
-    if (table.has("hip_z") && any_finite(table.numbers("hip_z"))) {
-      HipHeightData d{t, table.numbers("hip_z"), {}, {}};
+    if (table.has(trajectory::hip_height) && any_finite(table.numbers(trajectory::hip_height))) {
+      HipHeightData d{t, table.numbers(trajectory::hip_height), {}, {}};
       for (double s : strikes) {
         d.strike_time.push_back(s);
         d.strike_height.push_back(interpolate(d.time, d.height, s));
@@ -174,9 +180,9 @@ struct Planner {
       if (d.curves.empty()) return skip(std::string(name) + ": no angle columns in " + src);
       plan.figures.push_back(phase_portrait_figure(names.take(name), d, options));
     };
-    portrait("phase_hip", "Phase portrait: hip angle", {{"hip_angle", "hip_rate"}}, {"hip"});
+    portrait("phase_hip", "Phase portrait: hip angle", {{trajectory::hip_angle, trajectory::hip_rate}}, {"hip"});
     portrait("phase_knees", "Phase portrait: knee angles",
-             {{"knee0", "knee0_rate"}, {"knee1", "knee1_rate"}}, {"knee 0", "knee 1"});
+             {{trajectory::knee0, trajectory::knee0_rate}, {trajectory::knee1, trajectory::knee1_rate}}, {"knee 0", "knee 1"});
   }
 
   void evolution() {
@@ -184,14 +190,14 @@ struct Planner {
     const CsvTable table = CsvTable::parse(in.evolution_csv->text, in.evolution_csv->path);
     const std::string& src = table.source();
     if (table.rows() == 0) return skip("evolution: " + src + " has no rows");
-    if (!table.has("generation")) return warn(src + ": no column 'generation': no evolution figures");
-    const auto generation = table.numbers("generation");
+    if (!table.has(evolution::generation)) return warn(src + ": no column 'generation': no evolution figures");
+    const auto generation = table.numbers(evolution::generation);
     std::vector<std::string> stage;
-    if (table.has("stage")) {
-      stage = table.strings("stage");
+    if (table.has(evolution::stage)) {
+      stage = table.strings(evolution::stage);
       // evolve writes the stage's number and its name: label boundaries "2 (name)".
-      if (table.has("stage_name")) {
-        const auto names = table.strings("stage_name");
+      if (table.has(evolution::stage_name)) {
+        const auto names = table.strings(evolution::stage_name);
         for (std::size_t k = 0; k < stage.size(); ++k) {
           if (!names[k].empty()) stage[k] += " (" + names[k] + ")";
         }
@@ -218,8 +224,8 @@ struct Planner {
       plan.figures.push_back(generation_figure(names.take(name), d, options));
     };
     figure("evolution_fitness", "Fitness per generation", "fitness",
-           {{"best", "best"}, {"mean", "mean"}});
-    figure("evolution_steps", "Steps walked by the best walker", "steps walked by the best walker", {{"best_steps", "best walker"}});
+           {{evolution::best, "best"}, {evolution::mean, "mean"}});
+    figure("evolution_steps", "Steps walked by the best walker", "steps walked by the best walker", {{evolution::best_steps, "best walker"}});
   }
 
   void sweep() {

@@ -3,9 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_file.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::plot {
 namespace {
+
+namespace key = io::schema::gait;
 
 using nlohmann::json;
 
@@ -83,19 +86,19 @@ GaitSummary parse_gait_summary(std::string_view json_text, const std::string& so
   if (!root.is_object()) throw GaitJsonError(source + ": expected a JSON object at the top level");
   const Reader r{root, source};
   GaitSummary g;
-  g.section_coordinates = r.names("section_coordinates");
-  g.fixed_point = r.numbers("fixed_point").value_or(std::vector<double>{});
+  g.section_coordinates = r.names(key::section_coordinates);
+  g.fixed_point = r.numbers(key::fixed_point).value_or(std::vector<double>{});
   if (!g.fixed_point.empty() && g.fixed_point.size() != g.section_coordinates.size()) {
     throw GaitJsonError(source + ": 'fixed_point' has " + std::to_string(g.fixed_point.size()) +
                         " values but 'section_coordinates' names " +
                         std::to_string(g.section_coordinates.size()));
   }
-  g.step_periods = r.numbers("step_periods");
-  g.step_lengths = r.numbers("step_lengths");
-  g.period = r.integer("period");
-  g.transient_steps = r.integer("transient_steps");
-  g.floquet_multipliers = r.complex_pairs("floquet_multipliers");
-  g.max_floquet_modulus = r.real("max_floquet_modulus");
+  g.step_periods = r.numbers(key::step_periods);
+  g.step_lengths = r.numbers(key::step_lengths);
+  g.period = r.integer(key::period);
+  g.transient_steps = r.integer(key::transient_steps);
+  g.floquet_multipliers = r.complex_pairs(key::floquet_multipliers);
+  g.max_floquet_modulus = r.real(key::max_floquet_modulus);
   return g;
 }
 

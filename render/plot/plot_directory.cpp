@@ -4,11 +4,13 @@
 #include <sstream>
 
 #include "render/plot/figure_plan.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::plot {
 namespace {
 
 namespace fs = std::filesystem;
+namespace schema = io::schema;
 
 std::optional<SourceText> read_if_present(const fs::path& path) {
   std::error_code ec;
@@ -24,8 +26,8 @@ std::optional<SourceText> read_if_present(const fs::path& path) {
 }  // namespace
 
 const std::vector<std::string>& plot_input_names() {
-  static const std::vector<std::string> names{"gait.json", "return_map.csv", "trajectory.csv",
-                                              "events.csv", "evolution.csv", "sweep.json"};
+  static const std::vector<std::string> names{schema::file::gait_json, schema::file::return_map_csv, schema::file::trajectory_csv,
+                                              schema::file::events_csv, schema::file::evolution_csv, schema::file::sweep_json};
   return names;
 }
 
@@ -41,12 +43,12 @@ std::vector<fs::path> PlotResult::written_files() const {
 
 PlotResult plot_directory(const fs::path& dir, const PlotOptions& options) {
   PlotInputs in;
-  in.gait_json = read_if_present(dir / "gait.json");
-  in.return_map_csv = read_if_present(dir / "return_map.csv");
-  in.trajectory_csv = read_if_present(dir / "trajectory.csv");
-  in.events_csv = read_if_present(dir / "events.csv");
-  in.evolution_csv = read_if_present(dir / "evolution.csv");
-  in.sweep_json = read_if_present(dir / "sweep.json");
+  in.gait_json = read_if_present(dir / schema::file::gait_json);
+  in.return_map_csv = read_if_present(dir / schema::file::return_map_csv);
+  in.trajectory_csv = read_if_present(dir / schema::file::trajectory_csv);
+  in.events_csv = read_if_present(dir / schema::file::events_csv);
+  in.evolution_csv = read_if_present(dir / schema::file::evolution_csv);
+  in.sweep_json = read_if_present(dir / schema::file::sweep_json);
   if (!in.gait_json && !in.return_map_csv && !in.trajectory_csv && !in.evolution_csv && !in.sweep_json) {
     std::string list;
     for (const auto& n : plot_input_names()) list += (list.empty() ? "" : ", ") + n;

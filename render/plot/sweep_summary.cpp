@@ -4,9 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_file.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::plot {
 namespace {
+
+namespace key = io::schema::sweep;
 
 using nlohmann::json;
 
@@ -64,12 +67,12 @@ struct Node {
 
 SweepOrbit orbit(const Node& p) {
   SweepOrbit o;
-  o.slope = p.at("slope").real();
-  o.stable = p.at("stable").boolean();
-  o.step_periods = p.at("step_periods").reals();
-  o.states = p.at("orbit").rows();
-  const auto multipliers = p.at("multipliers").items();
-  const json* pinned = p.find("pinned");
+  o.slope = p.at(key::slope).real();
+  o.stable = p.at(key::stable).boolean();
+  o.step_periods = p.at(key::step_periods).reals();
+  o.states = p.at(key::orbit).rows();
+  const auto multipliers = p.at(key::multipliers).items();
+  const json* pinned = p.find(key::pinned);
   for (std::size_t i = 0; i < multipliers.size(); ++i) {
     const auto pair = multipliers[i].reals();
     if (pair.size() != 2) multipliers[i].fail("a [re, im] pair");
@@ -95,36 +98,36 @@ SweepSummary parse_sweep_summary(std::string_view json_text, const std::string& 
   const Node top{root, "", source};
   const auto child = [&](const char* key) { return Node{*top.find(key), key, source}; };
   SweepSummary s;
-  if (top.find("section_coordinates"))
-    for (const Node& n : child("section_coordinates").items()) s.section_coordinates.push_back(n.text());
-  if (top.find("branches"))
-    for (const Node& b : child("branches").items()) {
+  if (top.find(key::section_coordinates))
+    for (const Node& n : child(key::section_coordinates).items()) s.section_coordinates.push_back(n.text());
+  if (top.find(key::branches))
+    for (const Node& b : child(key::branches).items()) {
       SweepBranchSummary branch;
-      branch.period = b.at("period").integer();
-      for (const Node& p : b.at("points").items()) branch.points.push_back(orbit(p));
+      branch.period = b.at(key::period).integer();
+      for (const Node& p : b.at(key::points).items()) branch.points.push_back(orbit(p));
       s.branches.push_back(std::move(branch));
     }
-  if (top.find("bifurcations"))
-    for (const Node& f : child("bifurcations").items()) {
+  if (top.find(key::bifurcations))
+    for (const Node& f : child(key::bifurcations).items()) {
       SweepMark m;
-      m.kind = f.at("kind").text();
-      m.slope = f.at("slope").real();
-      m.period_before = f.at("period_before").integer();
-      if (f.find("period_after")) m.period_after = f.at("period_after").integer();
-      if (f.find("step_periods")) m.step_periods = f.at("step_periods").reals();
-      if (f.find("fixed_point")) m.fixed_point = f.at("fixed_point").reals();
+      m.kind = f.at(key::kind).text();
+      m.slope = f.at(key::slope).real();
+      m.period_before = f.at(key::period_before).integer();
+      if (f.find(key::period_after)) m.period_after = f.at(key::period_after).integer();
+      if (f.find(key::step_periods)) m.step_periods = f.at(key::step_periods).reals();
+      if (f.find(key::fixed_point)) m.fixed_point = f.at(key::fixed_point).reals();
       s.bifurcations.push_back(std::move(m));
     }
-  if (top.find("brute_force")) {
-    const Node d = child("brute_force");
-    if (d.find("kept_steps")) s.kept_steps = d.at("kept_steps").integer();
-    if (d.find("fell_at")) s.fell_at = d.at("fell_at").real();
-    for (const Node& a : d.at("samples").items()) {
+  if (top.find(key::brute_force)) {
+    const Node d = child(key::brute_force);
+    if (d.find(key::kept_steps)) s.kept_steps = d.at(key::kept_steps).integer();
+    if (d.find(key::fell_at)) s.fell_at = d.at(key::fell_at).real();
+    for (const Node& a : d.at(key::samples).items()) {
       SweepSample sample;
-      sample.slope = a.at("slope").real();
-      if (a.find("period")) sample.period = a.at("period").integer();
-      sample.step_periods = a.at("step_periods").reals();
-      sample.states = a.at("sections").rows();
+      sample.slope = a.at(key::slope).real();
+      if (a.find(key::period)) sample.period = a.at(key::period).integer();
+      sample.step_periods = a.at(key::step_periods).reals();
+      sample.states = a.at(key::sections).rows();
       if (sample.step_periods.size() != sample.states.size())
         a.fail("a sample whose 'step_periods' and 'sections' have the same length");
       s.brute_force.push_back(std::move(sample));

@@ -1,6 +1,7 @@
 #include "io/evolution_csv.hpp"
 
 #include "core/number_text.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::io {
 
@@ -14,8 +15,10 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 std::string evolution_csv_header(const ga::GaState& state) {
-  std::string h = "generation,stage,stage_name,best,mean,std";
-  for (const auto& m : state.metric_names) h += ",best_" + csv_field(m);
+  namespace column = schema::evolution;
+  std::string h = std::string(column::generation) + "," + column::stage + "," + column::stage_name + "," + column::best +
+                  "," + column::mean + ",std";
+  for (const auto& m : state.metric_names) h += "," + (column::best_metric + csv_field(m));
   h += ",evaluations,total_evaluations,failures";
   for (const auto& o : state.outcome_names) h += ",outcome_" + csv_field(o);
   return h + ",advanced\n";

@@ -6,6 +6,7 @@
 
 #include "analysis/verdict.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/analysis_settings_json.hpp"
 #include "io/json_numbers.hpp"
@@ -16,10 +17,12 @@ namespace pdw::io {
 namespace {
 
 using nlohmann::json;
+namespace key = schema::gait;
+namespace column = schema::return_map;
 
 void add_fixed_point(json& j, const analysis::GaitAnalysis& r) {
-  j["fixed_point"] = nullptr;
-  j["floquet_multipliers"] = json::array();
+  j[key::fixed_point] = nullptr;
+  j[key::floquet_multipliers] = json::array();
   j["floquet_multiplier_pinned"] = json::array();
   j["newton"] = nullptr;
   if (!r.fixed_point) return;
@@ -33,9 +36,9 @@ void add_fixed_point(json& j, const analysis::GaitAnalysis& r) {
                  {"finite_difference_steps", json_numbers(f.jacobian_steps)},
                  {"failure", f.converged ? json(nullptr) : json(f.failure)}};
   if (!f.converged) return;
-  j["fixed_point"] = json_vector(f.fixed_point);
+  j[key::fixed_point] = json_vector(f.fixed_point);
   if (r.multipliers && r.multipliers->ok) {
-    j["floquet_multipliers"] = json_complex(r.multipliers->values);
+    j[key::floquet_multipliers] = json_complex(r.multipliers->values);
     j["floquet_multiplier_pinned"] = r.multipliers->pinned;
   }
 }
@@ -107,14 +110,14 @@ json gait_json(const analysis::GaitAnalysis& r, const json& source) {
   j["fell"] = s.fell;
   j["failure"] = s.fell ? json(s.failure) : json(nullptr);
   j["heel_strike_times"] = json_numbers(s.heel_strike_times);
-  j["step_periods"] = json_numbers(s.step_periods);
-  j["step_lengths"] = json_numbers(s.step_lengths);
+  j[key::step_periods] = json_numbers(s.step_periods);
+  j[key::step_lengths] = json_numbers(s.step_lengths);
   j["energy_lost"] = json_numbers(s.energy_lost);
-  j["section_coordinates"] = coordinate_names(s);
+  j[key::section_coordinates] = coordinate_names(s);
   j["sections"] = json::array();
   for (const auto& x : s.sections) j["sections"].push_back(json_vector(x));
-  j["period"] = r.period > 0 ? json(r.period) : json(nullptr);
-  j["transient_steps"] = r.period > 0 ? json(r.transient_steps) : json(nullptr);
+  j[key::period] = r.period > 0 ? json(r.period) : json(nullptr);
+  j[key::transient_steps] = r.period > 0 ? json(r.transient_steps) : json(nullptr);
   j["periodic"] = r.outcome == analysis::GaitOutcome::periodic;
   j["noise_floor"] = json_number(r.noise_floor);
   j["tail_spreads"] = json::array();
@@ -124,7 +127,7 @@ json gait_json(const analysis::GaitAnalysis& r, const json& source) {
   add_fixed_point(j, r);
   j["inconsistency"] = r.inconsistency.empty() ? json(nullptr) : json(r.inconsistency);
   j["roughness"] = r.roughness ? roughness_json(*r.roughness) : json(nullptr);
-  j["max_floquet_modulus"] = r.stability_known ? json_number(r.max_floquet_modulus) : json(nullptr);
+  j[key::max_floquet_modulus] = r.stability_known ? json_number(r.max_floquet_modulus) : json(nullptr);
   j["stable"] = verdict.stable;
   j["stability_from"] = !r.stability_known ? json(nullptr)
                         : (r.multipliers && r.multipliers->ok) ? json("floquet")
@@ -145,8 +148,10 @@ json gait_json(const analysis::GaitAnalysis& r, const json& source) {
 
 std::string return_map_csv(const analysis::GaitAnalysis& r) {
   // append() rather than operator+ chains: g++ 12 raises a false -Wrestrict on the latter.
-  std::string out = "n,transient,period_n,period_n1";
-  for (const auto& c : coordinate_names(r.series)) out.append(",").append(c).append("_n,").append(c).append("_n1");
+  std::string out = "n";
+  out.append(",").append(column::transient).append(",").append(column::period_n).append(",").append(column::period_n1);
+  for (const auto& c : coordinate_names(r.series))
+    out.append(",").append(c).append(column::at_n).append(",").append(c).append(column::at_n1);
   out.append("\n");
   for (const auto& row : r.return_map) {
     out.append(std::to_string(row.n)).append(row.transient ? ",1," : ",0,");
@@ -197,8 +202,8 @@ std::string roughness_table(const analysis::RoughnessProbe& p, const std::vector
 
 void write_gait_files(const std::filesystem::path& dir, const analysis::GaitAnalysis& report, const json& source) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "gait.json", gait_json(report, source).dump(2) + "\n");
-  write_file_atomically(dir / "return_map.csv", return_map_csv(report));
+  write_file_atomically(dir / schema::file::gait_json, gait_json(report, source).dump(2) + "\n");
+  write_file_atomically(dir / schema::file::return_map_csv, return_map_csv(report));
 }
 
 }  // namespace pdw::io

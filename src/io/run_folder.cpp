@@ -9,6 +9,7 @@
 #include "io/experiment_config_json.hpp"
 #include "io/experiment_config_toml.hpp"
 #include "io/ga_checkpoint.hpp"
+#include "io/output_schema.hpp"
 #include "io/walker_file.hpp"
 
 namespace pdw::io {
@@ -75,7 +76,7 @@ void RunFolder::save_generation(const std::string& phase, const ga::GaState& sta
   const fs::path dir = folder(phase);
   fs::create_directories(dir);
   write_ga_checkpoint(dir / "checkpoint.json", state);
-  write_file_atomically(dir / "evolution.csv", evolution_csv(state));
+  write_file_atomically(dir / schema::file::evolution_csv, evolution_csv(state));
   if (!wall_seconds) return;
   const bool new_timing = !fs::exists(dir / "timing.csv");
   std::ofstream timing(dir / "timing.csv", std::ios::app);
@@ -87,7 +88,7 @@ void RunFolder::save_winner(const std::string& phase, const evolve::Winner& winn
                             const evolve::ExperimentConfig& config) {
   const fs::path dir = folder(phase);
   const json provenance = {{"made_by", "pdw evolve"}, {"seed", config.seed}, {"config", to_json(config)}};
-  save_walker_file(dir / "best.json", winner.walker, config.problem.theta_max, provenance,
+  save_walker_file(dir / schema::file::best_json, winner.walker, config.problem.theta_max, provenance,
                    winner_choice_json(winner, state, config.robustness));
   json population = json::array();
   for (const auto& ind : state.population) population.push_back({{"genes", ind.genes}, {"fitness", ind.evaluation.fitness}});
@@ -105,10 +106,10 @@ void RunFolder::save_curriculum(const std::vector<evolve::CurriculumStep>& steps
 
 void RunFolder::promote_winner(const std::string& phase) {
   if (phase.empty()) return;
-  write_file_atomically(dir_ / "best.json", read_text(folder(phase) / "best.json"));  // a kill never leaves half a best.json
+  write_file_atomically(dir_ / schema::file::best_json, read_text(folder(phase) / schema::file::best_json));  // a kill never leaves half a best.json
 }
 
 std::string RunFolder::checkpoint_name(const std::string& phase) const { return (folder(phase) / "checkpoint.json").string(); }
-std::string RunFolder::winner_name(const std::string& phase) const { return (folder(phase) / "best.json").string(); }
+std::string RunFolder::winner_name(const std::string& phase) const { return (folder(phase) / schema::file::best_json).string(); }
 
 }  // namespace pdw::io

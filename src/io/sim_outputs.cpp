@@ -1,6 +1,7 @@
 #include "io/sim_outputs.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/sim_settings_json.hpp"
 #include "io/walker_file.hpp"
@@ -17,7 +18,7 @@ void put(std::string& out, double v, char sep = ',') {
 
 std::string_view event_kind_name(GaitEventKind kind) {
   switch (kind) {
-    case GaitEventKind::heel_strike: return "heel_strike";
+    case GaitEventKind::heel_strike: return schema::events::heel_strike;
     case GaitEventKind::knee_strike: return "knee_strike";
     case GaitEventKind::toe_off: return "toe_off";
   }
@@ -25,9 +26,13 @@ std::string_view event_kind_name(GaitEventKind kind) {
 }
 
 std::string trajectory_csv(const std::vector<Sample>& samples) {
-  std::string out =
-      "t,hip_x,hip_y,hip_z,hip_vx,hip_vy,hip_vz,hip_angle,hip_rate,knee0,knee0_rate,knee1,knee1_rate,"
-      "thigh0_angle,thigh1_angle,contact0,contact1,energy\n";
+  namespace column = schema::trajectory;
+  std::string out;
+  for (const char* c : {column::time, "hip_x", "hip_y", column::hip_height, "hip_vx", "hip_vy", "hip_vz", column::hip_angle,
+                        column::hip_rate, column::knee0, column::knee0_rate, column::knee1, column::knee1_rate,
+                        "thigh0_angle", "thigh1_angle", "contact0", "contact1", "energy"})
+    out.append(out.empty() ? "" : ",").append(c);
+  out += '\n';
   for (const Sample& s : samples) {
     put(out, s.time);
     for (double v : s.hip) put(out, v);
@@ -48,7 +53,7 @@ std::string trajectory_csv(const std::vector<Sample>& samples) {
 }
 
 std::string events_csv(const std::vector<GaitEvent>& events) {
-  std::string out = "t,kind,leg,step,foot_x,foot_y,foot_z,hip_y\n";
+  std::string out = std::string(schema::events::time) + "," + schema::events::kind + ",leg,step,foot_x,foot_y,foot_z,hip_y\n";
   for (const GaitEvent& e : events) {
     put(out, e.time);
     out += std::string(event_kind_name(e.kind)) + "," + std::to_string(e.leg) + "," + std::to_string(e.step) + ",";
@@ -72,9 +77,9 @@ nlohmann::json simulation_summary(const SimResult& r, const std::string& walker_
 }
 
 void write_simulation(const std::filesystem::path& dir, const SimResult& r, const nlohmann::json& summary) {
-  write_file_atomically(dir / "trajectory.csv", trajectory_csv(r.samples));
-  write_file_atomically(dir / "events.csv", events_csv(r.events));
-  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  write_file_atomically(dir / schema::file::trajectory_csv, trajectory_csv(r.samples));
+  write_file_atomically(dir / schema::file::events_csv, events_csv(r.events));
+  write_file_atomically(dir / schema::file::summary_json, summary.dump(2) + "\n");
 }
 
 }  // namespace pdw::io

@@ -1,6 +1,7 @@
 #include "io/sweep_files.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/analysis_settings_json.hpp"
 #include "io/json_numbers.hpp"
@@ -9,6 +10,7 @@ namespace pdw::io {
 namespace {
 
 using nlohmann::json;
+namespace key = schema::sweep;
 
 json states_json(const std::vector<Eigen::VectorXd>& states) {
   json out = json::array();
@@ -18,14 +20,14 @@ json states_json(const std::vector<Eigen::VectorXd>& states) {
 
 json point_json(const analysis::OrbitPoint& p) {
   const auto& m = p.multipliers;
-  return {{"slope", p.slope},
-          {"fixed_point", json_vector(p.x)},
-          {"orbit", states_json(p.orbit)},
-          {"step_periods", json_numbers(p.step_periods)},
-          {"multipliers", m.ok ? json_complex(m.values) : json::array()},
-          {"pinned", m.ok ? json(m.pinned) : json::array()},
+  return {{key::slope, p.slope},
+          {key::fixed_point, json_vector(p.x)},
+          {key::orbit, states_json(p.orbit)},
+          {key::step_periods, json_numbers(p.step_periods)},
+          {key::multipliers, m.ok ? json_complex(m.values) : json::array()},
+          {key::pinned, m.ok ? json(m.pinned) : json::array()},
           {"max_modulus", m.ok ? json_number(m.max_modulus) : json(nullptr)},
-          {"stable", m.ok && m.stable},
+          {key::stable, m.ok && m.stable},
           {"residual", json_number(p.residual)}};
 }
 
@@ -33,39 +35,39 @@ json branch_json(const analysis::Branch& b, std::size_t index) {
   json points = json::array();
   for (const auto& p : b.points) points.push_back(point_json(p));
   return {{"index", index},
-          {"period", b.period},
+          {key::period, b.period},
           {"parent", b.parent >= 0 ? json(b.parent) : json(nullptr)},
           {"origin", b.origin},
           {"ends", b.ends},
           {"strides", b.strides},
-          {"points", std::move(points)}};
+          {key::points, std::move(points)}};
 }
 
 json bifurcation_json(const analysis::Bifurcation& f) {
-  return {{"kind", analysis::to_string(f.kind)},
-          {"slope", f.slope},
-          {"period_before", f.period_before},
-          {"period_after", f.period_after > 0 ? json(f.period_after) : json(nullptr)},
+  return {{key::kind, analysis::to_string(f.kind)},
+          {key::slope, f.slope},
+          {key::period_before, f.period_before},
+          {key::period_after, f.period_after > 0 ? json(f.period_after) : json(nullptr)},
           {"slope_bracket", f.slope_bracket},
           {"multiplier", json_complex({f.multiplier}).at(0)},
           {"branch", f.branch},
-          {"fixed_point", json_vector(f.point.x)},
-          {"step_periods", json_numbers(f.point.step_periods)}};
+          {key::fixed_point, json_vector(f.point.x)},
+          {key::step_periods, json_numbers(f.point.step_periods)}};
 }
 
 json brute_force_json(const analysis::BruteForceDiagram& d, const analysis::BruteForceSettings& s) {
   json samples = json::array();
   for (const auto& a : d.samples)
-    samples.push_back({{"slope", a.slope},
-                       {"period", a.period > 0 ? json(a.period) : json(nullptr)},
-                       {"sections", states_json(a.sections)},
-                       {"step_periods", json_numbers(a.step_periods)}});
+    samples.push_back({{key::slope, a.slope},
+                       {key::period, a.period > 0 ? json(a.period) : json(nullptr)},
+                       {key::sections, states_json(a.sections)},
+                       {key::step_periods, json_numbers(a.step_periods)}});
   return {{"transient_steps", s.transient_steps},
-          {"kept_steps", s.kept_steps},
-          {"fell_at", d.fell_at ? json(*d.fell_at) : json(nullptr)},
+          {key::kept_steps, s.kept_steps},
+          {key::fell_at, d.fell_at ? json(*d.fell_at) : json(nullptr)},
           {"failure", d.fell_at ? json(d.failure) : json(nullptr)},
           {"strides", d.strides},
-          {"samples", std::move(samples)}};
+          {key::samples, std::move(samples)}};
 }
 
 }  // namespace
@@ -97,12 +99,12 @@ json sweep_json(const analysis::SweepResult& r, const analysis::SweepSettings& s
   j["source"] = context.source;
   j["slopes"] = context.slopes;
   j["settings"] = sweep_settings_json(settings);
-  j["section_coordinates"] = context.coordinates;
-  j["branches"] = json::array();
-  for (std::size_t i = 0; i < r.branches.size(); ++i) j["branches"].push_back(branch_json(r.branches[i], i));
-  j["bifurcations"] = json::array();
-  for (const auto& f : r.bifurcations) j["bifurcations"].push_back(bifurcation_json(f));
-  j["brute_force"] = r.brute_force ? brute_force_json(*r.brute_force, settings.brute) : json(nullptr);
+  j[key::section_coordinates] = context.coordinates;
+  j[key::branches] = json::array();
+  for (std::size_t i = 0; i < r.branches.size(); ++i) j[key::branches].push_back(branch_json(r.branches[i], i));
+  j[key::bifurcations] = json::array();
+  for (const auto& f : r.bifurcations) j[key::bifurcations].push_back(bifurcation_json(f));
+  j[key::brute_force] = r.brute_force ? brute_force_json(*r.brute_force, settings.brute) : json(nullptr);
   j["warnings"] = context.warnings;
   j["notes"] = r.notes;
   j["strides"] = r.strides;
@@ -143,8 +145,8 @@ std::string sweep_csv(const analysis::SweepResult& r, const std::vector<std::str
 void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepResult& result,
                         const analysis::SweepSettings& settings, const SweepContext& context) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "sweep.json", sweep_json(result, settings, context).dump(1) + "\n");
-  write_file_atomically(dir / "sweep.csv", sweep_csv(result, context.coordinates));
+  write_file_atomically(dir / schema::file::sweep_json, sweep_json(result, settings, context).dump(1) + "\n");
+  write_file_atomically(dir / schema::file::sweep_csv, sweep_csv(result, context.coordinates));
 }
 
 }  // namespace pdw::io
