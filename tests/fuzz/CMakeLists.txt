@@ -6,13 +6,8 @@ set(pdw_fuzz_targets walker_file experiment_config checkpoint cli)
 set(pdw_fuzz_libs_walker_file pdw_io)
 set(pdw_fuzz_libs_experiment_config pdw_io)
 set(pdw_fuzz_libs_checkpoint pdw_io pdw_ga)
-# The command line: pdw's own sources but main.cpp, and what pdw links.
-get_target_property(pdw_fuzz_cli_sources pdw SOURCES)
-get_target_property(pdw_fuzz_cli_dir pdw SOURCE_DIR)
-list(TRANSFORM pdw_fuzz_cli_sources PREPEND ${pdw_fuzz_cli_dir}/ REGEX "^[^/]")
-list(FILTER pdw_fuzz_cli_sources EXCLUDE REGEX "/main\\.cpp$")
-get_target_property(pdw_fuzz_libs_cli pdw LINK_LIBRARIES)
-get_target_property(pdw_fuzz_defs_cli pdw COMPILE_DEFINITIONS)
+# The command line: pdw's commands as pdw links them (src/app's pdw_cli: all of src/app but main.cpp).
+set(pdw_fuzz_libs_cli pdw_cli)
 # Seeds beyond tests/fuzz/corpus/NAME: the files pdw ships.
 file(GLOB pdw_fuzz_seeds_walker_file ${PDW_SOURCE_ROOT}/assets/walkers/*.json ${PDW_SOURCE_ROOT}/docs/results/walkers/*.json)
 file(GLOB pdw_fuzz_seeds_experiment_config ${PDW_SOURCE_ROOT}/assets/configs/*.toml ${PDW_SOURCE_ROOT}/docs/results/*.toml)
@@ -25,12 +20,9 @@ set(pdw_fuzz_runs_checkpoint 3000)
 set(pdw_fuzz_runs_cli 3000)
 
 foreach(t ${pdw_fuzz_targets})
-  add_executable(fuzz_${t} fuzz_${t}.cpp fuzz_driver.cpp ${pdw_fuzz_${t}_sources})
+  add_executable(fuzz_${t} fuzz_${t}.cpp fuzz_driver.cpp)
   target_link_libraries(fuzz_${t} PRIVATE Threads::Threads ${pdw_fuzz_libs_${t}})
   target_include_directories(fuzz_${t} PRIVATE ${PDW_FUZZ_DIR} ${PDW_SOURCE_ROOT}/src)
-  if(pdw_fuzz_defs_${t})
-    target_compile_definitions(fuzz_${t} PRIVATE ${pdw_fuzz_defs_${t}})
-  endif()
   # Configs are read as if they were in assets/configs, so their start_from walkers are found.
   target_compile_definitions(fuzz_${t} PRIVATE PDW_FUZZ_CONFIG_SOURCE="${PDW_SOURCE_ROOT}/assets/configs/fuzz.toml"
                                                 PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
