@@ -15,9 +15,7 @@
 #include "analysis/sweep.hpp"
 #include "app/command_registry.hpp"
 #include "app/setting_flags.hpp"
-#include "evolve/walker_stride_map.hpp"
-#include "evolve/walker_sweep.hpp"
-#include "kneed/stride_map.hpp"
+#include "evolve/sweep_models.hpp"
 #include "io/gait_files.hpp"
 #include "io/mechanism_file.hpp"
 #include "io/slope_range.hpp"
@@ -53,13 +51,10 @@ std::string str(double v) {
   return s.str();
 }
 
-// What a model brings to a sweep: the family, where it starts, and its numerical defaults.
+// A model to sweep, and what sweep.json echoes of it.
 struct Model {
-  analysis::StrideMapFamily family;
-  analysis::SweepStart start;
-  std::vector<std::string> coordinates;
+  pdw::evolve::SweepModel sweep;
   nlohmann::json source;
-  std::vector<std::string> warnings;
 };
 
 double choose_start(const Options& o, const std::vector<double>& slopes, double own) {
@@ -69,22 +64,6 @@ double choose_start(const Options& o, const std::vector<double>& slopes, double 
   return s;
 }
 
-// A model's numerical defaults (docs/sweep.md, Options); the flags override them.
-struct Defaults {
-  double newton_tolerance, fd_step, slope_difference_step, periodicity_tolerance;
-  int transient, kept;
-};
-
-void apply(const Options& o, const Defaults& d, analysis::SweepSettings& settings) {
-  auto& a = settings.continuation.corrector.analysis;
-  a.newton_tolerance = o.newton_tolerance.value_or(d.newton_tolerance);
-  a.finite_difference_step = o.fd_step.value_or(d.fd_step);
-  settings.continuation.corrector.slope_difference_step = d.slope_difference_step;
-  settings.brute.analysis.periodicity_tolerance = o.tolerance.value_or(d.periodicity_tolerance);
-  settings.brute.transient_steps = o.transient.value_or(d.transient);
-  settings.brute.kept_steps = o.kept.value_or(d.kept);
-}
-
 void check_walker_slopes(const Options& o, const std::vector<double>& slopes) {
   for (double g : slopes)
     if (!(g > -1.5 && g < 1.5)) bad("--slopes '" + o.slopes + "': slope " + str(g) + " out of range, expected |slope| < 1.5 rad");
@@ -92,80 +71,49 @@ void check_walker_slopes(const Options& o, const std::vector<double>& slopes) {
 
 // What sweep.json echoes of a walker's start besides the model's own source.
 void echo_start(const Options& o, const char* jacobian, Model& m) {
-  m.source["start_slope"] = m.start.slope;
+  m.source["start_slope"] = m.sweep.start.slope;
   m.source["walk_steps"] = o.walk_steps;
   m.source["jacobian"] = jacobian;
 }
 
-Model simplest_model(const Options& o, const std::vector<double>& slopes, analysis::SweepSettings& settings) {
+Model simplest_model(const Options& o, const std::vector<double>& slopes) {
   for (double g : slopes)
     if (!(g > 0.0 && g < 0.1)) bad("--slopes '" + o.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
-  Model m;
+  const double own = std::clamp(pdw::evolve::simplest_own_slope, slopes.front(), slopes.back());
+  Model m{pdw::evolve::simplest_sweep_model(choose_start(o, slopes, own), slopes.front()), {}};
   const analysis::SimplestWalker walker;
-  m.family = analysis::simplest_walker_family(walker);
-  // Its "own" orbit: Garcia et al.'s long-period gait at 0.009, or at the nearest slope swept.
-  m.start.slope = choose_start(o, slopes, std::clamp(0.009, slopes.front(), slopes.back()));
-  try {
-    m.start.orbit_guess = analysis::simplest_walker_period_one_gait(m.start.slope, analysis::SimplestGait::long_period);
-    m.start.walk_start = analysis::simplest_walker_period_one_gait(slopes.front(), analysis::SimplestGait::long_period);
-  } catch (const std::runtime_error& e) {
-    throw analysis::NoOrbitAtStart(e.what());
-  }
-  m.coordinates = analysis::simplest_walker_coordinates();
   m.source = {{"model", "simplest"},
-              {"start_slope", m.start.slope},
+              {"start_slope", m.sweep.start.slope},
               {"gait", "long"},
               {"absolute_tolerance", walker.absolute_tolerance},
               {"relative_tolerance", walker.relative_tolerance},
               {"jacobian", "finite_differences"}};
-  apply(o, {.newton_tolerance = 1e-11, .fd_step = 1e-6, .slope_difference_step = 1e-6, .periodicity_tolerance = 1e-8,
-            .transient = 250, .kept = 48},
-        settings);
   return m;
 }
 
-Model ode_model(const Options& o, const std::vector<double>& slopes, analysis::SweepSettings& settings) {
+Model ode_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
   const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker_file, o.allow_out_of_range);
   pdw::SimSettings sim;
   sim.dt = o.dt;
-  Model m;
-  m.family = pdw::evolve::walker_stride_map_family(file.walker, sim);
-  m.start = pdw::evolve::walker_sweep_start(file.walker, sim, choose_start(o, slopes, file.walker.slope), slopes.front(),
-                                            o.walk_steps);
-  m.coordinates = pdw::evolve::walker_section_coordinates();
-  m.source = pdw::io::walker_gait_source(o.walker_file, file.walker, sim);
+  Model m{pdw::evolve::ode_sweep_model(file.walker, sim, choose_start(o, slopes, file.walker.slope), slopes.front(),
+                                        o.walk_steps),
+          pdw::io::walker_gait_source(o.walker_file, file.walker, sim)};
   echo_start(o, "finite_differences", m);
-  m.warnings.push_back(
-      "the ODE walker's stride map is not smooth at the scale finite differences probe (docs/analysis.md): its "
-      "multipliers, and so the stability and the bifurcation slopes here, change with --dt and --fd-step; treat "
-      "them as rough until they agree across settings");
-  apply(o, {.newton_tolerance = 1e-4, .fd_step = 1e-3, .slope_difference_step = 1e-3, .periodicity_tolerance = 1e-4,
-            .transient = 60, .kept = 24},
-        settings);
-  settings.continuation.corrector.analysis.constraint_multiplier_tolerance = 1e-3;
-  settings.slope_tolerance = 1e-7;
   return m;
 }
 
-Model kneed_model(const Options& o, const std::vector<double>& slopes, analysis::SweepSettings& settings) {
+Model kneed_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
   if (o.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
   const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker_file, o.allow_out_of_range);
-  Model m;
-  for (const auto& w : file.warnings) m.warnings.push_back(w);
   pdw::evolve::KneedWalker walker{file.mechanism, file.start, {}};
   walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
-  m.family = pdw::evolve::kneed_stride_map_family(walker);
-  m.start = pdw::evolve::kneed_sweep_start(walker, choose_start(o, slopes, file.mechanism.slope), slopes.front(),
-                                           o.walk_steps);
-  m.coordinates = pdw::kneed::section_coordinates();
-  m.source = pdw::io::kneed_gait_source(o.walker_file, file, walker.settings);
+  Model m{pdw::evolve::kneed_sweep_model(walker, choose_start(o, slopes, file.mechanism.slope), slopes.front(),
+                                          o.walk_steps),
+          pdw::io::kneed_gait_source(o.walker_file, file, walker.settings)};
+  m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
   echo_start(o, "exact", m);
-  // fd_step is unused: the family's Jacobians are exact.
-  apply(o, {.newton_tolerance = 1e-10, .fd_step = 1e-6, .slope_difference_step = 1e-6, .periodicity_tolerance = 1e-8,
-            .transient = 200, .kept = 48},
-        settings);
   return m;
 }
 
@@ -245,9 +193,9 @@ void run(const Options& o) {
   try {
     if (!o.walker_file.empty()) {
       if (o.model == "simplest") bad("give a WALKER.json or --model simplest, not both");
-      m = o.model == "kneed" ? kneed_model(o, range.slopes, settings) : ode_model(o, range.slopes, settings);
+      m = o.model == "kneed" ? kneed_model(o, range.slopes) : ode_model(o, range.slopes);
     } else if (o.model == "simplest") {
-      m = simplest_model(o, range.slopes, settings);
+      m = simplest_model(o, range.slopes);
     } else if (!o.model.empty()) {
       bad("--model " + o.model + " sweeps a walker: give its WALKER.json");
     } else {
@@ -256,23 +204,24 @@ void run(const Options& o) {
   } catch (const analysis::NoOrbitAtStart& e) {
     throw CommandFailed(std::string("pdw sweep: ") + e.what(), 1);
   }
+  pdw::evolve::configure_sweep(m.sweep, {o.newton_tolerance, o.fd_step, o.tolerance, o.transient, o.kept}, settings);
   std::cerr << "pdw sweep: " << range.slopes.size() << " slopes " << range.slopes.front() << " .. "
-            << range.slopes.back() << ", period-1 orbit from slope " << m.start.slope << "\n";
+            << range.slopes.back() << ", period-1 orbit from slope " << m.sweep.start.slope << "\n";
   analysis::SweepResult result;
   try {
-    result = analysis::sweep_slopes(m.family, range.slopes, m.start, settings);
+    result = analysis::sweep_slopes(m.sweep.family, range.slopes, m.sweep.start, settings);
   } catch (const analysis::NoOrbitAtStart& e) {
     throw CommandFailed(std::string("pdw sweep: ") + e.what(), 1);
   }
-  report(result, m.warnings);
+  report(result, m.sweep.warnings);
   pdw::io::SweepContext context{m.source,
                                       {{"spec", range.spec},
                                        {"count", range.slopes.size()},
                                        {"first", range.slopes.front()},
                                        {"last", range.slopes.back()},
                                        {"step", range.step}},
-                                      m.coordinates,
-                                      m.warnings};
+                                      m.sweep.coordinates,
+                                      m.sweep.warnings};
   if (o.out.empty()) {
     std::cout << pdw::io::sweep_json(result, settings, context).dump(1) << "\n";
     return;
