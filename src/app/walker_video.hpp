@@ -1,30 +1,16 @@
 #pragma once
-// The pictures of one walker, what `pdw render` and `pdw run` make: the walker simulated with a
-// scene snapshot every 1/fps, drawn (render/video) as an H.264 MP4 with the walker and its gait
-// summary in the metadata, as PNG frames, and/or as a filmstrip of one step.
+// `pdw render`'s and `pdw run`'s pictures of a walker (render/walker/walker_video.hpp) on the
+// command line: failures as CommandFailed, progress and what was written on the terminal.
 #if defined(PDW_HAS_RENDER)
 
-#include <string>
-
-#include "model/walker.hpp"
-#include "render/video/render_settings.hpp"
+#include "render/walker/walker_video.hpp"
 
 namespace pdw::app {
 
-struct VideoJob {
-  std::string walker_name;   // the walker file, named in the metadata
-  Walker walker;
-  render::RenderSettings render;
-  double seconds = 10.0;     // simulated time shown, or
-  int steps = 0;             // simulate until this many heel strikes instead (0 = by seconds)
-  std::string mp4;           // files to write; empty = not wanted
-  std::string frames_dir;
-  std::string filmstrip;
-  int tiles = 8;             // frames in the filmstrip
-};
+using render::VideoJob;
 
-// Everything that can fail before the simulation: the settings, and that every output can be
-// written.  Throws CommandFailed (exit code 2) naming the option.
+// The job's settings and outputs checked before the simulation; CommandFailed (exit code 2)
+// naming the option.
 void check_video_job(const VideoJob& job);
 
 // Simulates and draws; says on stdout what it wrote.  A filmstrip needs a complete step: a walker

@@ -1,0 +1,138 @@
+#include "render/walker/walker_video.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/number_text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/video_tags.hpp"
+#include "render/video/clip_frame.hpp"
+#include "render/video/filmstrip.hpp"
+#include "render/video/frame_renderer.hpp"
+#include "render/video/png_codec.hpp"
+#include "render/video/render_mp4.hpp"
+
+namespace pdw::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+VideoMetadata metadata_for(const std::string& walker_path, const Walker& w, const SimResult& r, const RenderSettings& s,
+                           long frames) {
+  const std::string encoding = std::to_string(s.width) + "x" + std::to_string(s.height) + " fps " + significant_text(s.fps, 10) + " " +
+                               s.preset + " crf " + std::to_string(s.crf) + ", " + std::to_string(frames) + " frames";
+  return {io::video_tags(walker_path, w, r, encoding)};
+}
+
+void check_folder_writable(const fs::path& dir, const std::string& option) {
+  if (!fs::is_directory(dir)) throw VideoJobError(option + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw VideoJobError(option + ": folder " + dir.string() + " is not writable");
+}
+
+fs::path folder_of(const fs::path& p) { return p.parent_path().empty() ? fs::path(".") : p.parent_path(); }
+
+void write_png(const fs::path& path, const Image& image) {
+  const auto png = encode_png(image);
+  io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+// A scene snapshot every 1/fps, for the simulated time asked for (and a frame more) or the steps.
+SimSettings video_sim(const VideoJob& job) {
+  SimSettings sim;
+  const double seconds = job.steps > 0 ? 0.0 : job.seconds;
+  sim.max_time = job.steps > 0 ? 600.0 : seconds + 2.0 / job.render.fps;
+  sim.max_steps = job.steps;
+  sim.scene_interval = 1.0 / job.render.fps;
+  return sim;
+}
+
+}  // namespace
+
+void check_video_job(const VideoJob& job) {
+  try {
+    validate(job.render);
+  } catch (const std::invalid_argument& e) {
+    throw VideoJobError(e.what());
+  }
+  if (job.mp4.empty() && job.frames_dir.empty() && job.filmstrip.empty())
+    throw VideoJobError("nothing to write: give --out FILE.mp4, --frames DIR and/or --filmstrip FILE.png");
+  // 0 was once taken for "the default" (10 time units) and NaN for anything: now neither passes.
+  if (job.steps < 0 || (job.steps == 0 && !(job.seconds > 0 && std::isfinite(job.seconds))))
+    throw VideoJobError("nothing to simulate: expected --seconds > 0 or --steps >= 1");
+  // Check every output before simulating.
+  try {
+    if (!job.mp4.empty()) preflight_mp4(job.mp4, job.render);
+  } catch (const std::exception& e) {
+    throw VideoJobError(std::string("--out: ") + e.what());
+  }
+  if (!job.frames_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(job.frames_dir, ec);
+    check_folder_writable(job.frames_dir, "--frames");
+  }
+  if (!job.filmstrip.empty()) check_folder_writable(folder_of(job.filmstrip), "--filmstrip");
+}
+
+VideoClips simulate_video(const VideoJob& job) {
+  const Walker& walker = job.walker;
+  const RenderSettings& s = job.render;
+  const double seconds = job.steps > 0 ? 0.0 : job.seconds;
+  VideoClips c;
+  c.result = simulate(walker, video_sim(job));
+  // The video lasts the simulated time asked for, or until the walker stopped walking.
+  const double duration = job.steps > 0 ? c.result.sim_time : std::min(seconds, c.result.sim_time);
+  c.clip = scene_clip(c.result, walker.slope, s.fps, duration);
+  return c;
+}
+
+void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
+  // The filmstrip shows the video's last complete step; a video too short to hold one gets its
+  // filmstrip from a run continued until the third heel strike (so a frame follows the second).
+  if (!has_complete_step(c.clip)) {
+    SimSettings longer = video_sim(job);
+    longer.max_time = 600.0;
+    longer.max_steps = 3;
+    const SimResult more = simulate(job.walker, longer);
+    c.strip_clip = scene_clip(more, job.walker.slope, job.render.fps, more.sim_time);
+  }
+  // Still no complete step (the walker fell or stalled first): say so before rendering anything.
+  try {
+    choose_filmstrip_tiles(c.filmstrip_clip(), job.tiles);
+  } catch (const std::invalid_argument& e) {
+    throw NoCompleteStep(std::string("--filmstrip: ") + e.what());
+  }
+}
+
+void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress) {
+  const RenderSettings& s = job.render;
+  render_mp4(clips.clip, s, metadata_for(job.walker_name, job.walker, clips.result, s, long(clips.clip.frames.size())),
+             job.mp4, progress);
+}
+
+void write_video_frames(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress) {
+  const RenderSettings& s = job.render;
+  auto renderer = make_frame_renderer(s.width, s.height, s);
+  Image image(s.width, s.height);
+  for (std::size_t i = 0; i < clips.clip.frames.size(); ++i) {
+    draw_clip_frame(*renderer, clips.clip, i, s, image.rgba.data());
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06zu.png", i);
+    write_png(fs::path(job.frames_dir) / name, image);
+    progress(long(i + 1), long(clips.clip.frames.size()));
+  }
+}
+
+void write_video_filmstrip(const VideoJob& job, const VideoClips& clips) {
+  FilmstripSettings strip;
+  strip.tiles = job.tiles;
+  try {
+    write_png(job.filmstrip, render_filmstrip(clips.filmstrip_clip(), job.render, strip));
+  } catch (const std::invalid_argument& e) {
+    throw NoCompleteStep(std::string("--filmstrip: ") + e.what());
+  }
+}
+
+}  // namespace pdw::render

@@ -1,0 +1,65 @@
+#pragma once
+// The pictures of one walker, what `pdw render` and `pdw run` make: the walker simulated with a
+// scene snapshot every 1/fps (src/sim), drawn by render/video as an H.264 MP4 with the walker and
+// its gait summary in the metadata, as PNG frames, and/or as a filmstrip of one step.  The
+// command line checks the job, then simulates, then writes each output, and says what it did.
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "model/walker.hpp"
+#include "render/video/render_settings.hpp"
+#include "sim/scene_clip.hpp"
+#include "sim/simulate.hpp"
+
+namespace pdw::render {
+
+struct VideoJob {
+  std::string walker_name;   // the walker file, named in the metadata
+  Walker walker;
+  RenderSettings render;
+  double seconds = 10.0;     // simulated time shown, or
+  int steps = 0;             // simulate until this many heel strikes instead (0 = by seconds)
+  std::string mp4;           // files to write; empty = not wanted
+  std::string frames_dir;
+  std::string filmstrip;
+  int tiles = 8;             // frames in the filmstrip
+};
+
+// A job that cannot run (bad settings, nothing to write, an output that cannot be written); the
+// message names the option (--out, --frames, --filmstrip) where there is one.
+struct VideoJobError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+// A filmstrip of a walker that never completes a step (it fell or stalled first).
+struct NoCompleteStep : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Everything that can fail before the simulation: the settings, and that every output can be
+// written (creates the frames folder).  Throws VideoJobError.
+void check_video_job(const VideoJob& job);
+
+struct VideoClips {
+  SimResult result;      // the simulation shown
+  SceneClip clip;        // its frames, one per 1/fps
+  SceneClip strip_clip;  // the filmstrip's, when the video holds no complete step (else empty)
+  const SceneClip& filmstrip_clip() const { return strip_clip.frames.empty() ? clip : strip_clip; }
+};
+
+// Simulates the job's walker for the video.
+VideoClips simulate_video(const VideoJob& job);
+// For a filmstrip: checks that the clips hold a complete step to show, continuing the walk to the
+// third heel strike when the video is too short to hold one (strip_clip), and throws
+// NoCompleteStep, before anything is drawn, when there is none.
+void prepare_filmstrip(const VideoJob& job, VideoClips& clips);
+
+using FrameProgress = std::function<void(long done, long total)>;
+
+// Each output of the job, from the clips simulate_video made.  Files are written atomically.
+void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
+void write_video_frames(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
+void write_video_filmstrip(const VideoJob& job, const VideoClips& clips);  // NoCompleteStep as above
+
+}  // namespace pdw::render
