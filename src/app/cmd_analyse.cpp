@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "analysis/simplest_walker.hpp"
-#include "evolve/kneed_walk.hpp"
+#include "evolve/gait_walks.hpp"
 #include "evolve/walker_analysis.hpp"
 #include "evolve/walker_stride_map.hpp"
 #include "io/mechanism_file.hpp"
@@ -42,11 +42,10 @@ struct Options {
   double coulomb_friction = pdw::SimSettings{}.coulomb_friction;
 };
 
+// A walk and its stride maps (evolve/gait_walks.hpp), and what gait.json echoes of its source.
 struct Walk {
-  analysis::GaitSeries series;
-  analysis::StrideMap map;
+  pdw::evolve::GaitWalk walk;
   nlohmann::json source;
-  std::optional<analysis::StrideMap> exact;  // the same map returning its exact Jacobian
 };
 
 Walk simplest_walk(const Options& o) {
@@ -54,11 +53,9 @@ Walk simplest_walk(const Options& o) {
     throw pdw::app::CommandFailed("--slope = " + pdw::evolve::setting_text(o.slope) + ": expected 0 < G < 0.1 (rad)", 2);
   const auto gait = o.gait == "short" ? analysis::SimplestGait::short_period : analysis::SimplestGait::long_period;
   const analysis::SimplestWalker model{.slope = o.slope};
-  Eigen::VectorXd start = analysis::simplest_walker_period_one_gait(o.slope, gait);
-  const Eigen::VectorXd gait_state = start;
-  // Start off the gait (theta' scaled by 1 + perturbation, on the section) so the walk shows a transient.
-  start = analysis::simplest_walker_section(start(0), start(1) * (1.0 + o.perturbation));
-  Walk w{analysis::simulate_simplest_walker(model, start, o.steps), analysis::simplest_walker_stride_map(model), {}, {}};
+  auto walk = pdw::evolve::simplest_gait_walk(model, gait, o.perturbation, o.steps);
+  const Eigen::VectorXd gait_state = walk.period_one_gait;
+  Walk w{std::move(walk), {}};
   w.source = {{"model", "simplest"},
               {"slope", o.slope},
               {"gait", o.gait},
@@ -69,8 +66,6 @@ Walk simplest_walk(const Options& o) {
   return w;
 }
 
-// The section's stance knee rests on its stop; a walk whose heel strikes (in its second half)
-// leave that knee opening is analysed on the full planar state, whose map is the walk's own.
 Walk walker_walk(const Options& o) {
   namespace evolve = pdw::evolve;
   const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker_file, o.allow_out_of_range);
@@ -78,18 +73,16 @@ Walk walker_walk(const Options& o) {
   sim.dt = o.dt;
   sim.impact_steps = sim.persistent_contacts = !o.no_impact_steps;
   sim.coulomb_friction = o.coulomb_friction;
-  analysis::GaitSeries full = evolve::walker_gait_series(file.walker, sim, o.steps, evolve::WalkerCoordinates::full_state);
-  const bool released = evolve::heel_strikes_release_stance_knee(full, full.steps() / 2);
-  const auto coordinates = o.full_state || released ? evolve::WalkerCoordinates::full_state : evolve::WalkerCoordinates::section;
-  if (coordinates == evolve::WalkerCoordinates::section) full = evolve::section_series(full);
-  Walk w{std::move(full), evolve::walker_stride_map(file.walker, sim, coordinates), {}, {}};
-  const char* why = o.full_state ? "asked for (--full-state)"
-                    : released   ? "the heel strikes release the stance knee, which the section assumes resting"
-                                 : "the stance knee rests on its stop after every heel strike";
-  w.source = pdw::io::walker_gait_source(o.walker_file, file.walker, sim);
-  w.source["coordinates"] = coordinates == evolve::WalkerCoordinates::section ? "section" : "full_state";
-  w.source["coordinates_because"] = why;
-  if (released && !o.full_state)
+  evolve::WalkerGaitWalk walk = evolve::ode_gait_walk(file.walker, sim, o.steps, o.full_state);
+  const auto because = walk.because;
+  const bool section = walk.coordinates == evolve::WalkerCoordinates::section;
+  Walk w{std::move(walk), pdw::io::walker_gait_source(o.walker_file, file.walker, sim)};
+  w.source["coordinates"] = section ? "section" : "full_state";
+  w.source["coordinates_because"] = because == evolve::CoordinatesBecause::asked ? "asked for (--full-state)"
+                                    : because == evolve::CoordinatesBecause::knee_released
+                                        ? "the heel strikes release the stance knee, which the section assumes resting"
+                                        : "the stance knee rests on its stop after every heel strike";
+  if (because == evolve::CoordinatesBecause::knee_released)
     std::cerr << "pdw analyse: the heel strikes release the stance knee: analysing the full state (8 coordinates)\n";
   return w;
 }
@@ -99,10 +92,7 @@ Walk kneed_walk(const Options& o) {
   for (const auto& w : file.warnings) std::cerr << "pdw analyse: warning: " << w << "\n";
   pdw::evolve::KneedWalker walker{file.mechanism, file.start, {}};
   walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
-  Walk w{pdw::evolve::kneed_gait_series(walker, o.steps), pdw::evolve::kneed_section_map(walker), {},
-         pdw::evolve::kneed_section_jacobian(walker)};
-  w.source = pdw::io::kneed_gait_source(o.walker_file, file, walker.settings);
-  return w;
+  return {pdw::evolve::kneed_gait_walk(walker, o.steps), pdw::io::kneed_gait_source(o.walker_file, file, walker.settings)};
 }
 
 void run(const Options& o) {
@@ -125,8 +115,8 @@ void run(const Options& o) {
   if (o.newton_tolerance) settings.newton_tolerance = *o.newton_tolerance;
   settings.probe_roughness = o.roughness;
   const analysis::GaitAnalysis report =
-      analysis::analyse_gait(walk.series, &walk.map, settings, walk.exact ? &*walk.exact : nullptr);
-  if (report.roughness) std::cerr << pdw::io::roughness_table(*report.roughness, walk.series.coordinates);
+      analysis::analyse_gait(walk.walk.series, &walk.walk.map, settings, walk.walk.exact ? &*walk.walk.exact : nullptr);
+  if (report.roughness) std::cerr << pdw::io::roughness_table(*report.roughness, walk.walk.series.coordinates);
   if (o.out.empty()) {
     std::cout << pdw::io::gait_json(report, walk.source).dump(2) << "\n";
   } else {

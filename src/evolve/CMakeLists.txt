@@ -7,7 +7,8 @@ target_link_libraries(pdw_experiment PUBLIC pdw_ga pdw_model pdw_core)
 # pdw_evolve: the experiment layer.  The walker as a GA problem, the robustness check, the walker's
 # stride map for the analyser, and the evolution run itself (phases, slope curriculum, winner
 # choice, the paper's final step, seeding), which keeps what it makes in a RunStore; the walker
-# as a family of stride maps in the slope and the models `pdw sweep` sweeps.
+# as a family of stride maps in the slope and the models `pdw sweep` sweeps; the walks `pdw analyse`
+# analyses.
 add_library(pdw_evolve STATIC
   walker_problem.cpp
   robustness.cpp
@@ -23,7 +24,8 @@ add_library(pdw_evolve STATIC
   walker_sweep.cpp
   walker_analysis.cpp
   crosscheck.cpp
-  sweep_models.cpp)
+  sweep_models.cpp
+  gait_walks.cpp)
 target_include_directories(pdw_evolve PUBLIC ${PDW_SOURCE_ROOT}/src)
 target_link_libraries(pdw_evolve PUBLIC pdw_experiment pdw_ga pdw_sim pdw_kneed pdw_analysis pdw_model pdw_core)
 pdw_install_library(pdw_experiment)
