@@ -51,3 +51,6 @@ if(PDW_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# In a sanitizer build every executable carries the runtime options (cmake/Sanitizers.cmake).
+pdw_sanitizer_defaults_into_executables()

@@ -20,11 +20,38 @@ endif()
 if(_pdw_sanitize_flags)
   add_compile_options(${_pdw_sanitize_flags} -fno-omit-frame-pointer)
   add_link_options(${_pdw_sanitize_flags})
-  # The runtime options every run needs (suppressions for the uninstrumented libraries) travel
-  # with the tests, so `ctest` in a sanitizer tree needs no environment of its own.
-  set(PDW_SANITIZER_ENVIRONMENT
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1:strict_string_checks=1"
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/../tests/sanitizers/lsan.supp:print_suppressions=0"
-      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-      "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_LIST_DIR}/../tests/sanitizers/tsan.supp")
 endif()
+
+# The runtime options every sanitized process needs (halt on the first finding, the suppressions of
+# tests/sanitizers/) are compiled into each executable as the sanitizer runtimes' default-options
+# hooks (__asan_default_options, __lsan_default_suppressions, ...), not passed in the environment:
+# ctest's ENVIRONMENT property does not survive gtest_discover_tests (its list is split into
+# separate properties, so only the first variable arrived), and a pdw that a test, a script or
+# mpirun starts, or a user runs by hand from the tree, gets them too.  ASAN_OPTIONS and the like
+# in the environment still apply on top.  Called once at the end of the top CMakeLists.txt.
+function(pdw_sanitizer_defaults_into_executables)
+  if(NOT PDW_SANITIZE)
+    return()
+  endif()
+  set(supp_dir ${PDW_SOURCE_ROOT}/tests/sanitizers)
+  set_property(DIRECTORY ${PDW_SOURCE_ROOT} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${supp_dir}/lsan.supp ${supp_dir}/tsan.supp ${PDW_SOURCE_ROOT}/cmake/sanitizer_defaults.cpp.in)
+  file(READ ${supp_dir}/lsan.supp PDW_LSAN_SUPPRESSIONS)
+  file(READ ${supp_dir}/tsan.supp PDW_TSAN_SUPPRESSIONS)
+  set(out ${CMAKE_BINARY_DIR}/generated/sanitizer_defaults.cpp)
+  configure_file(${PDW_SOURCE_ROOT}/cmake/sanitizer_defaults.cpp.in ${out} @ONLY)
+  # Every executable target of the build, in every directory.
+  set(dirs ${PDW_SOURCE_ROOT})
+  while(dirs)
+    list(POP_FRONT dirs dir)
+    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+    list(APPEND dirs ${subdirs})
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${targets})
+      get_target_property(type ${t} TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        target_sources(${t} PRIVATE ${out})
+      endif()
+    endforeach()
+  endwhile()
+endfunction()

@@ -7,8 +7,7 @@ function(pdw_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
   target_include_directories(${name} PRIVATE ${PDW_SOURCE_ROOT}/tests)  # tests/shared/
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${PDW_SANITIZER_ENVIRONMENT}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # PDW_MPIRUN: how tests start N ranks (append -n N PROGRAM).  Open MPI wants --oversubscribe on a

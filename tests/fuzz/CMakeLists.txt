@@ -30,5 +30,4 @@ foreach(t ${pdw_fuzz_targets})
            COMMAND fuzz_${t} --runs ${pdw_fuzz_runs_${t}} --timeout 10 --dict ${PDW_FUZZ_DIR}/${t}.dict
                    ${PDW_FUZZ_DIR}/corpus/${t} ${pdw_fuzz_seeds_${t}}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(Fuzz.${t} PROPERTIES ENVIRONMENT "${PDW_SANITIZER_ENVIRONMENT}")
 endforeach()
