@@ -9,6 +9,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "shared/test_folder.hpp"
+
 namespace pdw_test {
 
 inline std::string read(const std::filesystem::path& p) {
@@ -18,9 +20,11 @@ inline std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A scratch path of this test process: other checkouts run the same tests on the machine at once.
+// A scratch path of this test process, in a folder made for it (mkdtemp) and removed at exit:
+// other tests and other checkouts run the same tests on the machine at once.
 inline std::filesystem::path scratch(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("pid" + std::to_string(::getpid()) + "-" + name);
+  static const TestFolder folder("pdw-app-test");
+  return folder / name;
 }
 
 struct CommandRun {

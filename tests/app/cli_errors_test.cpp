@@ -46,16 +46,16 @@ TEST(Cli, SimulateWalksTheStepsAskedFor) {
 }
 
 TEST(Cli, EvolveReportsABadConfigAndExitsNonZero) {
-  const CommandRun r = pdw("evolve --out /tmp/pdw_unused --config " + write_temp("pdw_bad_config.toml", "[ga]\npopulation = -3\n"));
+  const CommandRun r = pdw("evolve --out " + pdw_test::scratch("unused").string() + " --config " + write_temp("pdw_bad_config.toml", "[ga]\npopulation = -3\n"));
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("key 'ga.population' = -3: expected a whole number in [2, 100000]"), std::string::npos) << r.output;
 }
 
 TEST(Cli, AFlagThatSetsAConfigFieldIsCheckedAsTheConfigKeyIs) {
-  CommandRun r = pdw("evolve --out /tmp/pdw_unused --population 0");
+  CommandRun r = pdw("evolve --out " + pdw_test::scratch("unused").string() + " --population 0");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--population = 0: expected a whole number in [2, 100000]"), std::string::npos) << r.output;
-  r = pdw("evolve --out /tmp/pdw_unused --generations 1.5");
+  r = pdw("evolve --out " + pdw_test::scratch("unused").string() + " --generations 1.5");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--generations = 1.5: expected a whole number in [0, 10000000]"), std::string::npos) << r.output;
 }

@@ -32,7 +32,7 @@ TEST(CmdAnalyse, SimplestModelWritesAPeriodicStableGait) {
 }
 
 TEST(CmdAnalyse, RoughnessGoesIntoGaitJsonAndATableOnStderr) {
-  const auto dir = std::filesystem::temp_directory_path() / "pdw_cmd_analyse_roughness_test";
+  const auto dir = pdw_test::scratch("pdw_cmd_analyse_roughness_test");
   std::filesystem::remove_all(dir);
   const std::string command = std::string(PDW_BINARY) + " analyse --model simplest --slope 0.009 --roughness --out " +
                               dir.string() + " 2>" + (dir.string() + ".stderr") + " >/dev/null";

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "app_test_support.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,10 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Per process: other checkouts on the machine run the same tests at the same time.
-fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / (name + "." + std::to_string(::getpid()));
-}
+using pdw_test::scratch;
 
 struct SweepRun {
   int status;

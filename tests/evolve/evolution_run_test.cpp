@@ -16,6 +16,7 @@
 #include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
 #include "memory_store.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::evolve {
 namespace {
@@ -119,8 +120,8 @@ TEST(EvolutionRun, ResumeRefusesACheckpointOfAnotherSeed) {
 }
 
 TEST(EvolutionRun, AResumedFolderHoldsTheFilesOfTheUninterruptedRun) {
-  const fs::path base = fs::temp_directory_path() / "pdw_evolution_run_resume";
-  fs::remove_all(base);
+  const pdw_test::TestFolder dir;
+  const fs::path& base = dir.path();
   auto config = pdw_test::tiny_config();
   config.ga.generations = 3;
   io::RunFolder straight(base / "straight"), resumed(base / "resumed");
@@ -143,12 +144,11 @@ TEST(EvolutionRun, AResumedFolderHoldsTheFilesOfTheUninterruptedRun) {
     }
     EXPECT_FALSE(std::getline(timing, line)) << run << ": " << line;
   }
-  fs::remove_all(base);
 }
 
 TEST(EvolutionRun, TheConfigJsonARunWritesReproducesItBitForBit) {
-  const fs::path base = fs::temp_directory_path() / "pdw_evolution_run_config_json";
-  fs::remove_all(base);
+  const pdw_test::TestFolder dir;
+  const fs::path& base = dir.path();
   auto config = pdw_test::seeded_config();
   config.ga.generations = 2;
   config.curriculum.slopes = {0.05, 0.055};
@@ -160,7 +160,6 @@ TEST(EvolutionRun, TheConfigJsonARunWritesReproducesItBitForBit) {
   for (const char* f : {"config.json", "curriculum.csv", "best.json", "slope-0.05/evolution.csv", "slope-0.05/best.json",
                         "slope-0.05/population.json", "slope-0.05/checkpoint.json"})
     EXPECT_EQ(read(base / "first" / f), read(base / "again" / f)) << f;
-  fs::remove_all(base);
 }
 
 TEST(EvolutionRun, SeveralStartWalkersTakeTurnsInGenerationZero) {

@@ -26,8 +26,11 @@ foreach(t ${pdw_fuzz_targets})
   # Configs are read as if they were in assets/configs, so their start_from walkers are found.
   target_compile_definitions(fuzz_${t} PRIVATE PDW_FUZZ_CONFIG_SOURCE="${PDW_SOURCE_ROOT}/assets/configs/fuzz.toml"
                                                 PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
+  # A folder per target: the driver leaves fuzz-crash-input and fuzz-slowest-input where it runs,
+  # and the targets run at the same time.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${t})
   add_test(NAME Fuzz.${t}
            COMMAND fuzz_${t} --runs ${pdw_fuzz_runs_${t}} --timeout 10 --dict ${PDW_FUZZ_DIR}/${t}.dict
                    ${PDW_FUZZ_DIR}/corpus/${t} ${pdw_fuzz_seeds_${t}}
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${t})
 endforeach()

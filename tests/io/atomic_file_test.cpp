@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <fstream>
 #include <sstream>
+#include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
@@ -15,14 +16,12 @@ std::string read(const std::filesystem::path& p) {
 }
 
 TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "pdw_atomic_test";
-  std::filesystem::remove_all(dir);
+  const pdw_test::TestFolder dir;
   const auto path = dir / "sub" / "a.txt";
   write_file_atomically(path, "first");
   write_file_atomically(path, "second");
   EXPECT_EQ(read(path), "second");
   EXPECT_FALSE(std::filesystem::exists(temporary_path_for(path)));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(AtomicFile, UnwritablePathNamesThePath) {

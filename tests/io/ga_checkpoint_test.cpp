@@ -13,6 +13,7 @@
 #include "ga/rng.hpp"
 #include "ga/state_fingerprint.hpp"
 #include "ga/test_problems.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
@@ -79,7 +80,8 @@ TEST(GaCheckpoint, StopAtAnyGenerationAndResumeFromTheFileIsTheUninterruptedRun)
     ga::ThreadEvaluator ev(p, 2);
     whole = fingerprint(ga::run(p, s, 31, ev));
   }
-  const auto path = std::filesystem::temp_directory_path() / "pdw_ga_checkpoint_test.json";
+  const pdw_test::TestFolder dir;
+  const auto path = dir / "checkpoint.json";
   for (std::size_t k : {0u, 1u, 7u, 19u}) {
     {
       ga::ThreadEvaluator ev(p, 1);
@@ -92,12 +94,12 @@ TEST(GaCheckpoint, StopAtAnyGenerationAndResumeFromTheFileIsTheUninterruptedRun)
     while (!ga::finished(s, resumed)) ga::next_generation(p, s, resumed, ev);
     EXPECT_EQ(fingerprint(resumed), whole) << "stopped after generation " << k;
   }
-  std::filesystem::remove(path);
 }
 
 TEST(GaCheckpoint, KeepsTheCallersExtraBesideTheState) {
   const auto state = a_state(3);
-  const auto path = std::filesystem::temp_directory_path() / "pdw_ga_checkpoint_extra_test.json";
+  const pdw_test::TestFolder dir;
+  const auto path = dir / "checkpoint.json";
   const nlohmann::json extra{{"config", "paper.toml"}, {"population", 16}};
   write_ga_checkpoint(path, state, extra);
   const auto back = read_ga_checkpoint_with_extra(path);
@@ -105,7 +107,6 @@ TEST(GaCheckpoint, KeepsTheCallersExtraBesideTheState) {
   EXPECT_EQ(fingerprint(back.state), fingerprint(state));
   write_ga_checkpoint(path, state);
   EXPECT_TRUE(read_ga_checkpoint_with_extra(path).extra.is_null());
-  std::filesystem::remove(path);
 }
 
 TEST(GaCheckpoint, DamagedCheckpointsNameTheKey) {

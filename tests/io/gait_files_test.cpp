@@ -9,6 +9,7 @@
 
 #include "analysis/simplest_walker.hpp"
 #include "drifting_walk.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
@@ -94,8 +95,8 @@ TEST(GaitAnalysis, ReturnMapCsvHeaderAndRows) {
 }
 
 TEST(GaitAnalysis, WritesBothFilesIntoTheFolder) {
-  const auto dir = std::filesystem::temp_directory_path() / "pdw_gait_report_test" / "out";
-  std::filesystem::remove_all(dir.parent_path());
+  const pdw_test::TestFolder scratch;
+  const auto dir = scratch / "out";
   const auto r = simplest_report();
   write_gait_files(dir, r, {{"model", "simplest"}});
   std::ifstream gait(dir / "gait.json");
@@ -104,7 +105,6 @@ TEST(GaitAnalysis, WritesBothFilesIntoTheFolder) {
   std::stringstream text;
   text << csv.rdbuf();
   EXPECT_EQ(text.str(), return_map_csv(r));
-  std::filesystem::remove_all(dir.parent_path());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "io/ga_checkpoint.hpp"
 #include "io/walker_file.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
@@ -37,8 +38,8 @@ ga::GaState small_state(std::size_t generation) {
 }
 
 TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsAppended) {
-  const fs::path dir = fs::temp_directory_path() / "pdw_run_folder_generations";
-  fs::remove_all(dir);
+  const pdw_test::TestFolder scratch;
+  const fs::path& dir = scratch.path();
   RunFolder folder(dir);
   folder.save_generation("slope-0.1", small_state(0), 0.5);
   folder.save_generation("slope-0.1", small_state(1), 0.25);
@@ -48,12 +49,11 @@ TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsAppended) {
   EXPECT_EQ(folder.load_checkpoint("slope-0.1")->generation, 1u);
   EXPECT_FALSE(folder.load_checkpoint(""));
   EXPECT_EQ(folder.checkpoint_name("slope-0.1"), (dir / "slope-0.1" / "checkpoint.json").string());
-  fs::remove_all(dir);
 }
 
 TEST(RunFolder, TheWinnersReportSaysHowItWasChosenAndPromotingCopiesIt) {
-  const fs::path dir = fs::temp_directory_path() / "pdw_run_folder_winner";
-  fs::remove_all(dir);
+  const pdw_test::TestFolder scratch;
+  const fs::path& dir = scratch.path();
   RunFolder folder(dir);
   evolve::Winner w;
   w.fitness = 2.5;
@@ -78,17 +78,15 @@ TEST(RunFolder, TheWinnersReportSaysHowItWasChosenAndPromotingCopiesIt) {
   EXPECT_EQ(read(dir / "slope-0.1" / "population.json"), "[\n {\n  \"fitness\": 1.5,\n  \"genes\": [\n   0.5,\n   0.25\n  ]\n }\n]\n");
   folder.promote_winner("slope-0.1");
   EXPECT_EQ(read(dir / "best.json"), read(dir / "slope-0.1" / "best.json"));
-  fs::remove_all(dir);
 }
 
 TEST(RunFolder, CurriculumRowsAreRewrittenWhole) {
-  const fs::path dir = fs::temp_directory_path() / "pdw_run_folder_curriculum";
-  fs::remove_all(dir);
+  const pdw_test::TestFolder scratch;
+  const fs::path& dir = scratch.path();
   RunFolder folder(dir);
   folder.save_curriculum({{0.1, 0.6, 0.3, 0, 100, true}, {0.1974, 0.0, 0.30000001, 12, 3, false}});
   EXPECT_EQ(read(dir / "curriculum.csv"),
             "slope,push_max,theta_max,generations,best_steps,reached\n0.1,0.6,0.3,0,100,1\n0.1974,0,0.3,12,3,0\n");
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "pixel_classes.hpp"
 #include "render/video/frame_renderer.hpp"
 #include "scene_fixture.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::render {
 namespace {
@@ -23,15 +24,13 @@ namespace fs = std::filesystem;
 class RenderMp4Test : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("pdw_render_mp4_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = folder.path();
     settings.width = 160;
     settings.height = 96;
     settings.preset = "ultrafast";
     settings.camera.mode = CameraMode::fixed;
   }
-  void TearDown() override { fs::remove_all(dir); }
+  const pdw_test::TestFolder folder{"pdw-render-mp4-test"};
   fs::path dir;
   RenderSettings settings;
 };

@@ -8,18 +8,15 @@
 #include <vector>
 
 #include "mp4_probe.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pdw_render_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A folder of the test's own (mkdtemp), removed when it goes.
+using Folder = pdw_test::TestFolder;
 
 std::vector<std::uint8_t> gradient(int w, int h, int shift) {
   std::vector<std::uint8_t> px(std::size_t(w) * h * 4);
@@ -35,7 +32,8 @@ std::vector<std::uint8_t> gradient(int w, int h, int shift) {
 }
 
 TEST(VideoEncoder, WritesPlayableH264WithTheExactFrameCountSizeAndDuration) {
-  const fs::path dir = fresh_dir("encoder");
+  const Folder folder("pdw-render-test-encoder");
+  const fs::path& dir = folder.path();
   const fs::path out = dir / "clip.mp4";
   EncoderSettings s{96, 64, 30.0, "ultrafast", 23};
   {
@@ -56,11 +54,11 @@ TEST(VideoEncoder, WritesPlayableH264WithTheExactFrameCountSizeAndDuration) {
   EXPECT_NEAR(probe.fps, 30.0, 1e-9);
   EXPECT_EQ(probe.metadata.at("pdw_walker"), "test");
   EXPECT_EQ(probe.metadata.at("pdw_steps"), "3");
-  fs::remove_all(dir);
 }
 
 TEST(VideoEncoder, FaststartPutsTheIndexBeforeTheData) {
-  const fs::path dir = fresh_dir("faststart");
+  const Folder folder("pdw-render-test-faststart");
+  const fs::path& dir = folder.path();
   const fs::path out = dir / "clip.mp4";
   {
     VideoEncoder enc(out, {64, 48, 25.0, "ultrafast", 30}, {});
@@ -76,11 +74,11 @@ TEST(VideoEncoder, FaststartPutsTheIndexBeforeTheData) {
   const auto moov = s.find("moov"), mdat = s.find("mdat");
   ASSERT_NE(moov, std::string::npos);
   EXPECT_TRUE(mdat == std::string::npos || moov < mdat);
-  fs::remove_all(dir);
 }
 
 TEST(VideoEncoder, AnUnfinishedEncoderLeavesNoFile) {
-  const fs::path dir = fresh_dir("unfinished");
+  const Folder folder("pdw-render-test-unfinished");
+  const fs::path& dir = folder.path();
   const fs::path out = dir / "clip.mp4";
   {
     VideoEncoder enc(out, {64, 48, 30.0, "ultrafast", 23}, {});
@@ -88,11 +86,11 @@ TEST(VideoEncoder, AnUnfinishedEncoderLeavesNoFile) {
     EXPECT_TRUE(fs::exists(partial_path_for(out)));
   }
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 TEST(VideoEncoder, BadInputsFailBeforeAnyFrameNamingTheProblem) {
-  const fs::path dir = fresh_dir("bad");
+  const Folder folder("pdw-render-test-bad");
+  const fs::path& dir = folder.path();
   auto message = [](auto&& make) -> std::string {
     try {
       make();
@@ -109,17 +107,16 @@ TEST(VideoEncoder, BadInputsFailBeforeAnyFrameNamingTheProblem) {
   EXPECT_NE(message([&] { VideoEncoder(dir / "x.mp4", {65, 48, 30.0, "veryfast", 23}, {}); }).find("even"),
             std::string::npos);
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 TEST(VideoEncoder, AnUnwritableFolderFailsBeforeAnyFrame) {
   if (::geteuid() == 0) GTEST_SKIP() << "root can write anywhere";
-  const fs::path dir = fresh_dir("readonly");
+  const Folder folder("pdw-render-test-readonly");
+  const fs::path& dir = folder.path();
   fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
   EXPECT_THROW(VideoEncoder(dir / "x.mp4", {64, 48, 30.0, "veryfast", 23}, {}), std::runtime_error);
   fs::permissions(dir, fs::perms::owner_all);
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 }  // namespace
