@@ -101,6 +101,38 @@ TEST(DrawFigure, GnuplotFailureIsAnErrorWithItsMessage) {
   EXPECT_FALSE(fs::exists(dir.path() / "broken.png"));
 }
 
+// A gnuplot that dies midway (killed, out of memory) after writing one image whole and the start
+// of the other: an error naming the exit status and the script, and neither image left behind
+// to pass for output; the script and its data stay for debugging.
+TEST(DrawFigure, GnuplotDyingMidwayLeavesNoImage) {
+  test::TempDir dir;
+  const fs::path fake = dir.path() / "dying-gnuplot";
+  test::write_text(fake,
+                   "#!/bin/sh\n"
+                   "printf '<svg width=\"640\" height=\"480\"></svg>\\n' > midway.svg\n"
+                   "printf '\\211PNG\\r\\n\\032\\n' > midway.png\n"
+                   "echo 'drawing midway.png' >&2\n"
+                   "kill -KILL $$\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  FigureBuilder b("midway", "d", FigureOptions{});
+  b.add_block("x y", {{0, 1}, {1, 2}});
+  b.plot("data index 0 using 1:2 with lines notitle");
+  RunnerOptions dying;
+  dying.gnuplot = fake.string();
+  try {
+    draw_figure(b.finish(), dir.path() / "figs", dying);
+    FAIL() << "no error";
+  } catch (const GnuplotError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("gnuplot failed (exit status 137)"));  // 128 + SIGKILL
+    EXPECT_THAT(e.what(), HasSubstr((dir.path() / "figs" / "midway.gp").string()));
+    EXPECT_THAT(e.what(), HasSubstr("drawing midway.png"));
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "figs" / "midway.png"));
+  EXPECT_FALSE(fs::exists(dir.path() / "figs" / "midway.svg"));
+  EXPECT_TRUE(fs::exists(dir.path() / "figs" / "midway.gp"));
+  EXPECT_TRUE(fs::exists(dir.path() / "figs" / "midway.dat"));
+}
+
 TEST(DrawFigure, StaleImagesAreRemovedBeforeDrawing) {
   REQUIRE_GNUPLOT();
   test::TempDir dir;
