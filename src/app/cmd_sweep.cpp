@@ -117,44 +117,9 @@ Model kneed_model(const Options& o, const std::vector<double>& slopes) {
   return m;
 }
 
-// "period 1 at 0.009..0.01505; not settled at 0.0151; period 2 at ..." from the brute-force samples.
-std::string brute_force_summary(const analysis::BruteForceDiagram& d) {
-  std::ostringstream s;
-  std::size_t i = 0;
-  while (i < d.samples.size()) {
-    std::size_t j = i;
-    while (j + 1 < d.samples.size() && d.samples[j + 1].period == d.samples[i].period) ++j;
-    const int p = d.samples[i].period;
-    s << "\n  " << (p > 0 ? "period " + std::to_string(p) : std::string("no period <= 16 (chaotic or not settled)"))
-      << ": " << d.samples[i].slope;
-    if (j > i) s << " .. " << d.samples[j].slope;
-    i = j + 1;
-  }
-  if (d.fell_at) s << "\n  falls at slope " << *d.fell_at << ": " << d.failure;
-  else s << "\n  walks at every slope";
-  return s.str();
-}
-
 void report(const analysis::SweepResult& r, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "pdw sweep: warning: " << w << "\n";
-  for (std::size_t i = 0; i < r.branches.size(); ++i) {
-    const auto& b = r.branches[i];
-    std::cerr << "branch " << i << ": period " << b.period << ", " << b.points.size() << " points, slopes "
-              << b.points.front().slope << " .. " << b.points.back().slope << "; " << b.origin << "\n";
-    for (const auto& e : b.ends) std::cerr << "  ends " << e << "\n";
-  }
-  std::cerr << "bifurcations:" << (r.bifurcations.empty() ? " none found" : "") << "\n";
-  for (const auto& f : r.bifurcations) {
-    char line[200];
-    std::snprintf(line, sizeof line, "  %-14s slope %.10f (bracket %.1e)  period %d -> %s  multiplier %.6f%+.6fi\n",
-                  analysis::to_string(f.kind), f.slope, f.slope_bracket, f.period_before,
-                  f.period_after > 0 ? std::to_string(f.period_after).c_str() : "none", f.multiplier.real(),
-                  f.multiplier.imag());
-    std::cerr << line;
-  }
-  for (const auto& n : r.notes) std::cerr << "note: " << n << "\n";
-  if (r.brute_force) std::cerr << "brute force:" << brute_force_summary(*r.brute_force) << "\n";
-  std::cerr << r.strides << " strides simulated\n";
+  std::cerr << pdw::io::sweep_report(r);
 }
 
 void plot(const std::string& out) {

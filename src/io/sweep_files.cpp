@@ -1,5 +1,8 @@
 #include "io/sweep_files.hpp"
 
+#include <cstdio>
+#include <sstream>
+
 #include "io/atomic_file.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
@@ -68,6 +71,24 @@ json brute_force_json(const analysis::BruteForceDiagram& d, const analysis::Brut
           {"failure", d.fell_at ? json(d.failure) : json(nullptr)},
           {"strides", d.strides},
           {key::samples, std::move(samples)}};
+}
+
+// "period 1 at 0.009..0.01505; not settled at 0.0151; period 2 at ..." from the brute-force samples.
+std::string brute_force_summary(const analysis::BruteForceDiagram& d) {
+  std::ostringstream s;
+  std::size_t i = 0;
+  while (i < d.samples.size()) {
+    std::size_t j = i;
+    while (j + 1 < d.samples.size() && d.samples[j + 1].period == d.samples[i].period) ++j;
+    const int p = d.samples[i].period;
+    s << "\n  " << (p > 0 ? "period " + std::to_string(p) : std::string("no period <= 16 (chaotic or not settled)"))
+      << ": " << d.samples[i].slope;
+    if (j > i) s << " .. " << d.samples[j].slope;
+    i = j + 1;
+  }
+  if (d.fell_at) s << "\n  falls at slope " << *d.fell_at << ": " << d.failure;
+  else s << "\n  walks at every slope";
+  return s.str();
 }
 
 }  // namespace
@@ -147,6 +168,29 @@ void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepRe
   std::filesystem::create_directories(dir);
   write_file_atomically(dir / schema::file::sweep_json, sweep_json(result, settings, context).dump(1) + "\n");
   write_file_atomically(dir / schema::file::sweep_csv, sweep_csv(result, context.coordinates));
+}
+
+std::string sweep_report(const analysis::SweepResult& r) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < r.branches.size(); ++i) {
+    const auto& b = r.branches[i];
+    out << "branch " << i << ": period " << b.period << ", " << b.points.size() << " points, slopes "
+        << b.points.front().slope << " .. " << b.points.back().slope << "; " << b.origin << "\n";
+    for (const auto& e : b.ends) out << "  ends " << e << "\n";
+  }
+  out << "bifurcations:" << (r.bifurcations.empty() ? " none found" : "") << "\n";
+  for (const auto& f : r.bifurcations) {
+    char line[200];
+    std::snprintf(line, sizeof line, "  %-14s slope %.10f (bracket %.1e)  period %d -> %s  multiplier %.6f%+.6fi\n",
+                  analysis::to_string(f.kind), f.slope, f.slope_bracket, f.period_before,
+                  f.period_after > 0 ? std::to_string(f.period_after).c_str() : "none", f.multiplier.real(),
+                  f.multiplier.imag());
+    out << line;
+  }
+  for (const auto& n : r.notes) out << "note: " << n << "\n";
+  if (r.brute_force) out << "brute force:" << brute_force_summary(*r.brute_force) << "\n";
+  out << r.strides << " strides simulated\n";
+  return out.str();
 }
 
 }  // namespace pdw::io

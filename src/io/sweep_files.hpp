@@ -36,6 +36,10 @@ nlohmann::json sweep_json(const analysis::SweepResult& result, const analysis::S
 
 std::string sweep_csv(const analysis::SweepResult& result, const std::vector<std::string>& coordinates);
 
+// What a sweep found, for a reader (pdw sweep prints it): each branch with its ends, each
+// bifurcation, the notes, the brute-force periods slope by slope, the strides simulated.
+std::string sweep_report(const analysis::SweepResult& result);
+
 // Creates `dir` if needed and writes sweep.json and sweep.csv atomically.
 void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepResult& result,
                         const analysis::SweepSettings& settings, const SweepContext& context);
