@@ -21,6 +21,7 @@ add_library(pdw_evolve STATIC
   slope_curriculum.cpp
   evolution_run.cpp
   resume_check.cpp
+  certify.cpp
   walker_sweep.cpp
   walker_analysis.cpp
   crosscheck.cpp

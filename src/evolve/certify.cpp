@@ -1,0 +1,165 @@
+#include "evolve/certify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/verdict.hpp"
+#include "core/number_text.hpp"
+#include "evolve/kneed_walk.hpp"
+#include "evolve/walker_analysis.hpp"
+#include "evolve/walker_stride_map.hpp"
+#include "kneed/from_genes.hpp"
+
+namespace pdw::evolve {
+namespace {
+
+std::string num(double v) { return std::isfinite(v) ? significant_text(v, 3) : "unknown"; }
+
+bool orbit_found(const analysis::GaitAnalysis& g) {
+  return g.fixed_point && g.fixed_point->converged && g.multipliers && g.multipliers->ok;
+}
+
+double max_multiplier(const analysis::GaitAnalysis& g) {
+  return orbit_found(g) ? g.multipliers->max_modulus : std::numeric_limits<double>::quiet_NaN();
+}
+
+// "period 2" / "not periodic (nearest k = 2, spread 3e-05)" / "fell after 12 steps (...)"
+std::string walk_words(const analysis::GaitAnalysis& g) {
+  if (g.outcome == analysis::GaitOutcome::periodic) return "period " + std::to_string(g.period);
+  if (g.outcome == analysis::GaitOutcome::fell)
+    return "fell after " + std::to_string(g.series.steps()) + (g.series.steps() == 1 ? " step (" : " steps (") +
+           g.series.failure + ")";
+  double spread = std::numeric_limits<double>::infinity();
+  int k = 0;
+  for (std::size_t i = 0; i < g.tail_spreads.size(); ++i)
+    if (g.tail_spreads[i] < spread) spread = g.tail_spreads[i], k = static_cast<int>(i) + 1;
+  return "not periodic within " + num(g.settings.periodicity_tolerance) + " (nearest k = " + std::to_string(k) +
+         ", spread " + num(spread) + ")";
+}
+
+// The ODE verdict at other numerical settings: the same period, an orbit, and the same stability.
+CertificateCheck same_verdict(const std::string& name, const std::string& what, const analysis::GaitAnalysis& nominal,
+                              const analysis::GaitAnalysis& other) {
+  const bool stable = analysis::judge(other).stable, nominal_stable = analysis::judge(nominal).stable;
+  CertificateCheck c{name, false, what + ": " + walk_words(other)};
+  if (orbit_found(other)) c.detail += ", max |λ| " + num(max_multiplier(other)) + (stable ? " (stable)" : " (not stable)");
+  else c.detail += ", no orbit";
+  c.passed = nominal.outcome == analysis::GaitOutcome::periodic && other.outcome == analysis::GaitOutcome::periodic &&
+             other.period == nominal.period && orbit_found(other) && stable == nominal_stable;
+  if (!c.passed && nominal.outcome == analysis::GaitOutcome::periodic)
+    c.detail += "; nominal: period " + std::to_string(nominal.period) + (nominal_stable ? ", stable" : ", not stable");
+  return c;
+}
+
+// The exact model's free walk from the walker's own start (section 4), with the exact Jacobian.
+struct ExactWalk {
+  std::optional<analysis::GaitAnalysis> analysis;
+  analysis::StrideMap map;
+  std::string failure;  // why there is no walk (a start the exact model cannot take)
+};
+
+ExactWalk exact_walk(const Walker& walker, int steps) {
+  ExactWalk w;
+  try {
+    const KneedWalker k{kneed::mechanism_from_walker(walker), {kneed::initial_state(walker), false}, {}};
+    w.map = kneed_section_map(k);
+    const analysis::StrideMap jacobian = kneed_section_jacobian(k);
+    w.analysis = analysis::analyse_gait(kneed_gait_series(k, steps), &w.map, analysis::AnalysisSettings{}, &jacobian);
+  } catch (const std::invalid_argument& e) {
+    w.failure = e.what();
+  }
+  return w;
+}
+
+// |x − p|_inf to the nearest of the exact orbit's k points (the two walks may stop at different
+// phases of the same cycle).
+double distance_to_orbit(const Eigen::VectorXd& x, const analysis::FixedPointResult& orbit, int k,
+                         const analysis::StrideMap& map) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd p = orbit.fixed_point;
+  for (int i = 0; i < k; ++i) {
+    if (p.size() == x.size()) best = std::min(best, (x - p).cwiseAbs().maxCoeff());
+    const analysis::StrideOutcome next = map(p);
+    if (!next.ok) break;
+    p = next.next;
+  }
+  return best;
+}
+
+void validate(const CertifySettings& s) {
+  auto bad = [](const std::string& field, double v, const std::string& expected) {
+    throw std::invalid_argument("certify settings: " + field + " = " + significant_text(v, 6) + ", expected " + expected);
+  };
+  if (s.steps < 1) bad("steps", s.steps, ">= 1");
+  if (!(s.multiplier_tolerance > 0)) bad("multiplier_tolerance", s.multiplier_tolerance, "> 0");
+  if (!(s.fixed_point_tolerance > 0)) bad("fixed_point_tolerance", s.fixed_point_tolerance, "> 0");
+  if (!(s.dt_factor > 0 && s.dt_factor != 1)) bad("dt_factor", s.dt_factor, "> 0 and not 1");
+  if (!(s.fd_step_factor > 0 && s.fd_step_factor != 1)) bad("fd_step_factor", s.fd_step_factor, "> 0 and not 1");
+}
+
+}  // namespace
+
+Certificate certify_walker(const Walker& walker, const CertifySettings& settings, const analysis::GaitAnalysis* nominal) {
+  validate(settings);
+  Certificate c;
+  c.settings = settings;
+  const analysis::AnalysisSettings as = walker_analysis_settings();
+  const analysis::GaitAnalysis ode = nominal ? *nominal : analyse_walker(walker, settings.sim, settings.steps, as);
+  const bool periodic = ode.outcome == analysis::GaitOutcome::periodic;
+  c.period = ode.period;
+  c.transient_steps = ode.transient_steps;
+  c.max_multiplier = max_multiplier(ode);
+  const analysis::PeriodicityVerdict verdict = analysis::judge(ode);
+
+  c.checks.push_back({"periodic", periodic, "ODE free walk of " + std::to_string(settings.steps) + " steps: " + walk_words(ode)});
+  std::string orbit = "Newton on P^" + std::to_string(ode.orbit_period) + ": ";
+  if (!ode.fixed_point) orbit += periodic ? "not run" : "not run (no period)";
+  else if (!ode.fixed_point->converged) orbit += "did not converge (" + ode.fixed_point->failure + ")";
+  else orbit += "converged, residual " + num(ode.fixed_point->residual);
+  c.checks.push_back({"orbit", periodic && orbit_found(ode), orbit});
+  std::string stable = orbit_found(ode) ? "max |λ| " + num(c.max_multiplier) : "no multipliers";
+  if (!ode.inconsistency.empty()) stable += " (inconsistent: " + ode.inconsistency + ")";
+  c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
+
+  const ExactWalk exact = exact_walk(walker, settings.steps);
+  if (exact.analysis) {
+    const analysis::GaitAnalysis& e = *exact.analysis;
+    c.exact_period = e.period;
+    c.exact_max_multiplier = max_multiplier(e);
+    c.checks.push_back({"exact_period", periodic && e.outcome == analysis::GaitOutcome::periodic && e.period == ode.period,
+                        "exact model: " + walk_words(e) + ", ODE: " + walk_words(ode)});
+    const double dl = std::fabs(c.max_multiplier - c.exact_max_multiplier);
+    c.checks.push_back({"exact_multipliers", dl <= settings.multiplier_tolerance,
+                        "max |λ| exact " + num(c.exact_max_multiplier) + ", ODE " + num(c.max_multiplier) + ", difference " +
+                            num(dl) + " (tolerance " + num(settings.multiplier_tolerance) + ")"});
+    if (orbit_found(ode) && orbit_found(e) && e.orbit_period == ode.orbit_period)
+      c.fixed_point_distance = distance_to_orbit(ode.fixed_point->fixed_point, *e.fixed_point, e.orbit_period, exact.map);
+    c.checks.push_back({"exact_fixed_point", c.fixed_point_distance <= settings.fixed_point_tolerance,
+                        "|x*ODE - x*exact| " + num(c.fixed_point_distance) + " (tolerance " +
+                            num(settings.fixed_point_tolerance) + (std::isnan(c.fixed_point_distance) ? "; no common orbit)" : ")")});
+  } else {
+    for (const char* name : {"exact_period", "exact_multipliers", "exact_fixed_point"})
+      c.checks.push_back({name, false, "the exact model cannot start this walker: " + exact.failure});
+  }
+
+  SimSettings fine = settings.sim;
+  fine.dt *= settings.dt_factor;
+  const analysis::GaitAnalysis at_dt = analyse_walker(walker, fine, settings.steps, as);
+  c.dt_period = at_dt.period;
+  c.dt_max_multiplier = max_multiplier(at_dt);
+  c.checks.push_back(same_verdict("dt", "at dt " + num(fine.dt), ode, at_dt));
+  analysis::AnalysisSettings coarse = as;
+  coarse.finite_difference_step *= settings.fd_step_factor;
+  // The same walk, its orbit and multipliers found again with the other difference step.
+  const analysis::StrideMap map = walker_stride_map(walker, settings.sim);
+  const analysis::GaitAnalysis at_fd = analysis::analyse_gait(ode.series, &map, coarse);
+  c.fd_step_period = at_fd.period;
+  c.fd_step_max_multiplier = max_multiplier(at_fd);
+  c.checks.push_back(same_verdict("fd_step", "at fd-step " + num(coarse.finite_difference_step), ode, at_fd));
+
+  c.certified = std::all_of(c.checks.begin(), c.checks.end(), [](const auto& k) { return k.passed; });
+  return c;
+}
+
+}  // namespace pdw::evolve

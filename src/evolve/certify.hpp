@@ -1,0 +1,80 @@
+#pragma once
+// A walker's certificate: whether its gait is a fact.  A walker is certified when its free walk in
+// ODE (from its own start) is periodic with some period k, Newton finds that orbit, every free
+// Floquet multiplier lies inside the unit circle, the exact planar model (src/kneed) walks the same
+// gait (same period, max |λ| and fixed point within tolerances), and the ODE verdict is the same at
+// half the time step and at ten times the difference step.  Each check is kept with its numbers, so
+// a walker that is not certified says which check failed and by how much.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/gait_analysis.hpp"
+#include "core/number_text.hpp"
+#include "model/walker.hpp"
+#include "sim/simulate.hpp"
+
+namespace pdw::evolve {
+
+struct CertifySettings {
+  int steps = 150;  // heel strikes of each free walk analysed (pdw run's analysis)
+  SimSettings sim;  // the ODE walker's nominal settings (dt 0.001, the analyser's)
+  // The ODE and exact models differ in their modelling (3D bodies with soft contacts against the
+  // planar mechanism with ideal impulses): on the shipped walkers whose gaits have the same period
+  // their max |λ| differ by 0.03–0.11 and their fixed points by up to ~0.03 rad (docs/certify.md).
+  // The tolerances sit above that spread, and well below what tells two gaits apart (0.2–0.5 in
+  // |λ|, 0.1 rad and more in the fixed point, where the models walk different gaits).
+  double multiplier_tolerance = 0.15;   // | max|λ|_ODE − max|λ|_exact |
+  double fixed_point_tolerance = 0.05;  // |x*_ODE − x*_exact|_inf, nearest phase [section units]
+  // The settings the verdict must survive (docs/analysis.md: a fact survives dt and the
+  // difference step).
+  double dt_factor = 0.5;
+  double fd_step_factor = 10.0;
+};
+
+struct CertificateCheck {
+  std::string name;  // periodic, orbit, stable, exact_period, exact_multipliers, exact_fixed_point, dt, fd_step
+  bool passed = false;
+  std::string detail;  // the numbers, in words
+};
+
+struct Certificate {
+  CertifySettings settings;
+  bool certified = false;
+  std::vector<CertificateCheck> checks;  // in the order above, every one run
+  // The ODE walk at the nominal settings (0 / NaN when unknown).
+  int period = 0;
+  int transient_steps = -1;
+  double max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  // The exact model's free walk.
+  int exact_period = 0;
+  double exact_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  double fixed_point_distance = std::numeric_limits<double>::quiet_NaN();
+  // The ODE walk at dt × dt_factor and at fd_step × fd_step_factor.
+  int dt_period = 0, fd_step_period = 0;
+  double dt_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  double fd_step_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+
+  // Inline, so the writers of src/io take the value without the library that computes it.
+  const CertificateCheck* first_failure() const {  // null when certified
+    for (const auto& c : checks)
+      if (!c.passed) return &c;
+    return nullptr;
+  }
+  // "certified: period 2, stable, max |λ| 0.17 (exact model 0.212)" or "not certified: exact_period: ..."
+  std::string verdict_line() const {
+    if (const CertificateCheck* f = first_failure()) return "not certified: " + f->name + ": " + f->detail;
+    return "certified: period " + std::to_string(period) + ", stable, max |λ| " + significant_text(max_multiplier, 3) +
+           " (exact model " + significant_text(exact_max_multiplier, 3) + ")";
+  }
+};
+
+// Runs every check.  `nominal` (may be null): the ODE walk's analysis at settings.sim and
+// settings.steps with walker_analysis_settings(), when the caller has it already.  Throws
+// std::invalid_argument for settings out of range.
+Certificate certify_walker(const Walker& walker, const CertifySettings& settings = {},
+                           const analysis::GaitAnalysis* nominal = nullptr);
+
+}  // namespace pdw::evolve

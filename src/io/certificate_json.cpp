@@ -1,0 +1,55 @@
+#include "io/certificate_json.hpp"
+
+#include "io/json_numbers.hpp"
+
+namespace pdw::io {
+namespace {
+
+nlohmann::json period(int k) { return k > 0 ? nlohmann::json(k) : nlohmann::json(nullptr); }
+
+nlohmann::json failed_check(const evolve::Certificate& c) {
+  const evolve::CertificateCheck* f = c.first_failure();
+  return f ? nlohmann::json(f->name) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json certificate_summary_json(const evolve::Certificate& c) {
+  return {{"certified", c.certified},
+          {"failed_check", failed_check(c)},
+          {"verdict", c.verdict_line()},
+          {"period", period(c.period)},
+          {"max_multiplier", json_number(c.max_multiplier)},
+          {"exact_period", period(c.exact_period)},
+          {"exact_max_multiplier", json_number(c.exact_max_multiplier)}};
+}
+
+nlohmann::json certificate_json(const evolve::Certificate& c) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& k : c.checks) checks.push_back({{"name", k.name}, {"passed", k.passed}, {"detail", k.detail}});
+  const evolve::CertifySettings& s = c.settings;
+  return {{"certified", c.certified},
+          {"failed_check", failed_check(c)},
+          {"verdict", c.verdict_line()},
+          {"checks", checks},
+          {"ode",
+           {{"period", period(c.period)},
+            {"transient_steps", c.transient_steps >= 0 ? nlohmann::json(c.transient_steps) : nlohmann::json(nullptr)},
+            {"max_multiplier", json_number(c.max_multiplier)}}},
+          {"exact",
+           {{"period", period(c.exact_period)},
+            {"max_multiplier", json_number(c.exact_max_multiplier)},
+            {"fixed_point_distance", json_number(c.fixed_point_distance)}}},
+          {"dt", {{"dt", s.sim.dt * s.dt_factor}, {"period", period(c.dt_period)}, {"max_multiplier", json_number(c.dt_max_multiplier)}}},
+          {"fd_step",
+           {{"factor", s.fd_step_factor}, {"period", period(c.fd_step_period)}, {"max_multiplier", json_number(c.fd_step_max_multiplier)}}},
+          {"settings",
+           {{"steps", s.steps},
+            {"dt", s.sim.dt},
+            {"multiplier_tolerance", s.multiplier_tolerance},
+            {"fixed_point_tolerance", s.fixed_point_tolerance},
+            {"dt_factor", s.dt_factor},
+            {"fd_step_factor", s.fd_step_factor}}}};
+}
+
+}  // namespace pdw::io

@@ -1,0 +1,45 @@
+// `pdw certify` end to end: a walker that is not certified exits 1 naming the failed check, with
+// certificate.json saying the same; bad input exits 2 naming the input.  (A walker that is
+// certified: tests/evolve/certify_test.cpp, on the library function the command calls.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app_test_support.hpp"
+
+namespace {
+
+const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
+
+TEST(CmdCertify, AWalkerThatDoesNotSettleExitsOneNamingTheCheck) {
+  const auto dir = pdw_test::scratch("pdw_cmd_certify_test");
+  std::filesystem::remove_all(dir);
+  const auto r = pdw_test::pdw("certify " + walkers + "slope0.1-rest.json --steps 40 --out " + dir.string(), 600);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL  periodic: ODE free walk of 40 steps: not periodic"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not certified: periodic:"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(pdw_test::read(dir / "certificate.json"));
+  EXPECT_EQ(j.at("certified"), false);
+  EXPECT_EQ(j.at("failed_check"), "periodic");
+  EXPECT_TRUE(j.at("ode").at("period").is_null());
+  EXPECT_EQ(j.at("checks").size(), 8u);
+  EXPECT_TRUE(j.at("exact").contains("max_multiplier"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CmdCertify, BadInputExitsTwoNamingIt) {
+  auto r = pdw_test::pdw("certify /nonexistent/walker.json", 60);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/walker.json"), std::string::npos) << r.output;
+  r = pdw_test::pdw("certify " + walkers + "compass-gait.json", 60);  // a mechanism file: no genes for ODE
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("compass-gait.json"), std::string::npos) << r.output;
+  r = pdw_test::pdw("certify " + walkers + "slope0.05-push.json --steps 3", 60);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--steps"), std::string::npos) << r.output;
+  r = pdw_test::pdw("certify", 60);
+  EXPECT_NE(r.code, 0) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,77 @@
+// The certificate on shipped walkers: a period-1 walker whose ODE and exact gaits agree is
+// certified, every check passing with its numbers; a walker whose ODE walk does not settle is not,
+// and says which check failed; settings out of range are refused by name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "evolve/certify.hpp"
+#include "io/walker_file.hpp"
+
+namespace pdw::evolve {
+namespace {
+
+Walker shipped(const std::string& name) {
+  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json").walker;
+}
+
+const CertificateCheck& check(const Certificate& c, const std::string& name) {
+  for (const auto& k : c.checks)
+    if (k.name == name) return k;
+  throw std::logic_error("no check " + name);
+}
+
+TEST(Certify, APeriodOneWalkerWhoseModelsAgreeIsCertified) {
+  const Certificate c = certify_walker(shipped("slope0.05-push"));
+  EXPECT_TRUE(c.certified) << c.verdict_line();
+  EXPECT_EQ(c.first_failure(), nullptr);
+  ASSERT_EQ(c.checks.size(), 8u);
+  for (const auto& k : c.checks) EXPECT_TRUE(k.passed) << k.name << ": " << k.detail;
+  EXPECT_EQ(c.period, 1);
+  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_EQ(c.dt_period, 1);
+  EXPECT_EQ(c.fd_step_period, 1);
+  EXPECT_LT(c.max_multiplier, 1.0);
+  EXPECT_LE(std::fabs(c.max_multiplier - c.exact_max_multiplier), c.settings.multiplier_tolerance);
+  EXPECT_LE(c.fixed_point_distance, c.settings.fixed_point_tolerance);
+  EXPECT_EQ(c.verdict_line().rfind("certified: period 1, stable", 0), 0u) << c.verdict_line();
+}
+
+TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
+  // slope0.1-rest wanders by ~1.6e-5 in ODE (docs/analysis.md): no period, no orbit.
+  const Certificate c = certify_walker(shipped("slope0.1-rest"));
+  EXPECT_FALSE(c.certified);
+  ASSERT_NE(c.first_failure(), nullptr);
+  EXPECT_EQ(c.first_failure()->name, "periodic");
+  EXPECT_EQ(c.period, 0);
+  EXPECT_FALSE(check(c, "orbit").passed);
+  EXPECT_FALSE(check(c, "stable").passed);
+  EXPECT_FALSE(check(c, "exact_period").passed);  // nothing to compare the exact model's period 1 with
+  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_NE(c.verdict_line().find("not certified: periodic: "), std::string::npos) << c.verdict_line();
+}
+
+TEST(Certify, SettingsOutOfRangeAreRefusedByName) {
+  CertifySettings s;
+  s.multiplier_tolerance = 0;
+  EXPECT_THROW(
+      {
+        try {
+          certify_walker(shipped("slope0.05-push"), s);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("multiplier_tolerance = 0"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+  s = {};
+  s.dt_factor = 1;
+  EXPECT_THROW(certify_walker(shipped("slope0.05-push"), s), std::invalid_argument);
+  s = {};
+  s.steps = 0;
+  EXPECT_THROW(certify_walker(shipped("slope0.05-push"), s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pdw::evolve
