@@ -42,7 +42,9 @@ void add(CLI::App& app) {
     const auto r = pdw::app::evolve_into(c, o->out, o->resume);
     std::cout << "pdw evolve: best walker " << (std::filesystem::path(o->out) / "best.json").string() << " walks "
               << r.best_steps << " steps"
-              << (r.robust ? " (passed the robustness check)" : " (did NOT pass the robustness check)") << "\n";
+              << (r.robust ? " (passed the robustness check" : " (did NOT pass the robustness check")
+              << (c.certify.required ? (r.robust ? " and is certified" : " and the certificate") : "")
+              << (r.certificate ? "; " + r.certificate->verdict_line() : std::string()) << ")\n";
   });
 }
 

@@ -11,7 +11,10 @@
 #include "app/setting_flags.hpp"
 #include "app/walker_video.hpp"
 #include "core/pixel_size.hpp"
+#include "evolve/certify.hpp"
 #include "evolve/walker_analysis.hpp"
+#include "evolve/winner.hpp"
+#include "io/certificate_json.hpp"
 #include "io/atomic_file.hpp"
 #include "io/experiment_config_toml.hpp"
 #include "io/gait_files.hpp"
@@ -84,12 +87,16 @@ Job prepare(const Options& o) {
 
 void stage(int n, const std::string& what) { std::cerr << "pdw run [" << n << "/6] " << what << "\n"; }
 
-pdw::analysis::GaitAnalysis analyse(const Job& job, const pdw::Walker& walker, const std::string& walker_file) {
-  const pdw::SimSettings sim;
-  const auto report = pdw::evolve::analyse_walker(walker, sim, job.analyse_steps);
-  pdw::io::write_gait_files(job.dir, report, pdw::io::walker_gait_source(walker_file, walker, sim));
-  std::cerr << "pdw run: wrote " << (job.dir / "gait.json").string() << ", return_map.csv\n";
-  return report;
+// The analysis and the certificate of the best walker, at the analyser's dt.
+void analyse(const Job& job, const pdw::Walker& walker, const std::string& walker_file, pdw::io::RunResults& results) {
+  pdw::evolve::CertifySettings settings = pdw::evolve::certify_settings(job.config.problem.sim);
+  settings.steps = job.analyse_steps;
+  results.gait = pdw::evolve::analyse_walker(walker, settings.sim, job.analyse_steps);
+  pdw::io::write_gait_files(job.dir, results.gait, pdw::io::walker_gait_source(walker_file, walker, settings.sim));
+  results.certificate = pdw::evolve::certify_walker(walker, settings, &results.gait);
+  pdw::io::write_file_atomically(job.dir / "certificate.json", pdw::io::certificate_json(*results.certificate).dump(2) + "\n");
+  std::cerr << "pdw run: wrote " << (job.dir / "gait.json").string() << ", return_map.csv, certificate.json ("
+            << results.certificate->verdict_line() << ")\n";
 }
 
 pdw::SimResult simulate(const Job& job, const pdw::Walker& walker, const std::string& walker_file) {
@@ -111,8 +118,9 @@ void run(const Options& o) {
   stage(1, "evolve (" + config_file(o) + ")");
   const auto evolved = pdw::app::evolve_into(job.config, job.dir, job.resume);
   const std::string best = (job.dir / "best.json").string();
-  stage(2, "analyse the best walker: period, transient, Floquet multipliers");
-  pdw::io::RunResults results{{}, analyse(job, evolved.walker, best), evolved.walker, evolved.robust};
+  stage(2, "analyse and certify the best walker: period, transient, Floquet multipliers, the exact model, other settings");
+  pdw::io::RunResults results{{}, {}, evolved.walker, evolved.robust, {}};
+  analyse(job, evolved.walker, best, results);
   stage(3, "simulate it for " + std::to_string(job.steps) + " steps");
   results.walk = simulate(job, evolved.walker, best);
 #if defined(PDW_HAS_RENDER)

@@ -39,7 +39,7 @@ EvolveOutcome run_evolution(const ExperimentConfig& config, RunStore& store, con
     return first_population(problem, config, *evaluator, nullptr, problem.bounds());
   }, goal_reached);
   const Winner w = finish_phase(config, problem, state, store, "", options);
-  return {"", w.walker, w.robust, w.robustness.nominal_steps};
+  return {"", w.walker, w.robust, w.robustness.nominal_steps, w.certificate};
 }
 
 }  // namespace pdw::evolve

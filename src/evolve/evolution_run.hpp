@@ -3,8 +3,10 @@
 // it): the GA on the walker problem, saved after every generation, then the best candidates ranked
 // by the robustness check.  Everything it makes goes to the RunStore; nothing here touches a file.
 
+#include <optional>
 #include <string>
 
+#include "evolve/certify.hpp"
 #include "evolve/experiment_config.hpp"
 #include "evolve/ga_phase.hpp"
 #include "evolve/run_store.hpp"
@@ -17,6 +19,7 @@ struct EvolveOutcome {
   Walker walker;       // the run's winner
   bool robust = false;
   int best_steps = 0;  // the winner's steps in the robustness check's nominal run
+  std::optional<Certificate> certificate;  // the winner's, when the config requires one
 };
 
 // Throws std::invalid_argument for settings that do not fit the problem, std::runtime_error for a

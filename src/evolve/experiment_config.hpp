@@ -37,6 +37,12 @@ struct SlopeCurriculum {
   bool advance_robust{};                // ... and only once one of the best passes the robustness check
 };
 
+// Beyond the paper: a winner counts only when certified (evolve/certify.hpp), on top of the
+// robustness check.
+struct CertifyConfig {
+  bool required{};
+};
+
 struct StartWalker {
   std::filesystem::path path;  // the walker file, named in the echo and in messages
   Walker walker;
@@ -51,6 +57,7 @@ struct ExperimentConfig {
   SlopeCurriculum curriculum;
   RobustnessSettings robustness;
   std::size_t robustness_candidates{};  // the best this many distinct genomes are checked
+  CertifyConfig certify;
   // Walkers whose genomes, and mutated clones of them in turn, make the first population
   // (empty = uniform in the ranges), with the files they came from.
   std::vector<StartWalker> start_from;

@@ -187,6 +187,10 @@ std::vector<ConfigField> make_config_fields() {
                         "time units", "a variant at this integration step"));
   f.push_back(integer<C>("robustness.candidates", [](auto& c) -> auto& { return c.robustness_candidates; }, 1, 1000, 5, "",
                          "the best this many distinct genomes are checked, fittest first"));
+  // [certify]
+  f.push_back(boolean<C>("certify.required", [](auto& c) -> auto& { return c.certify.required; }, false,
+                         "a winner counts only when certified (periodic, stable, the same in the exact model and at "
+                         "dt/2 and fd-step x10), on top of the robustness check"));
   return f;
 }
 
@@ -234,7 +238,10 @@ const std::vector<ConfigSection>& config_sections() {
       {"goal", "Stop early (beyond the paper)."},
       {"robustness",
        "A walker counts when it also walks with perturbed genes and slope, and at a second time step\n"
-       "(docs/evolve.md)."}};
+       "(docs/evolve.md)."},
+      {"certify",
+       "Beyond the paper: the winner of each phase (the run, each curriculum step, the final step) counts\n"
+       "only when its gait is certified (docs/certify.md); pdw run certifies its walker either way."}};
   return sections;
 }
 

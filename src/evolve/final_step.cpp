@@ -27,6 +27,7 @@ Winner winner_from(const WalkerProblem& problem, const RobustChoice& choice, Win
   base.fitness = choice.fitness;
   base.robust = choice.robust;
   base.robustness = choice.report;
+  base.certificate = choice.certificate;
   base.candidates_checked = choice.checked;
   base.candidates_rejected = choice.rejected;
   return base;

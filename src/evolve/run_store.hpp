@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "evolve/certify.hpp"
 #include "evolve/experiment_config.hpp"
 #include "evolve/robustness.hpp"
 #include "ga/state.hpp"
@@ -22,8 +23,9 @@ namespace pdw::evolve {
 struct Winner {
   Walker walker;
   double fitness = 0.0;
-  bool robust = false;                // it passed the robustness check
+  bool robust = false;                // it passed the robustness check (and was certified, when required)
   RobustnessCheck robustness;        // of the chosen walker
+  std::optional<Certificate> certificate;  // of the chosen walker, when the config requires one
   std::size_t candidates_checked = 0;
   int candidates_rejected = 0;
   // After the paper's final step: whether its walker passed the check, and its steps.

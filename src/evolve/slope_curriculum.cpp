@@ -75,7 +75,7 @@ EvolveOutcome run_slope_curriculum(const ExperimentConfig& config, RunStore& sto
     Winner step;
     step.curriculum_step = i;
     const Winner w = finish_phase(c, problem, state, store, phase, options, step, &checked);
-    result = {phase, w.walker, w.robust, w.robustness.nominal_steps};
+    result = {phase, w.walker, w.robust, w.robustness.nominal_steps, w.certificate};
     previous = state;
   }
   store.promote_winner(result.phase);

@@ -4,6 +4,14 @@
 
 namespace pdw::evolve {
 
+CertifySettings certify_settings(const SimSettings& evaluations) {
+  CertifySettings s;
+  const double dt = s.sim.dt;
+  s.sim = evaluations;
+  s.sim.dt = dt;
+  return s;
+}
+
 RobustChoice choose_robust(const WalkerProblem& problem, const ga::GaState& state, const ExperimentConfig& config,
                            RobustnessCache* cache) {
   std::vector<const ga::Individual*> ranked;
@@ -18,16 +26,21 @@ RobustChoice choose_robust(const WalkerProblem& problem, const ga::GaState& stat
     if (std::find(seen.begin(), seen.end(), ind->genes) != seen.end()) continue;
     seen.push_back(ind->genes);
     const auto check = [&] {
-      return check_robustness(problem.walker(ind->genes), problem.settings().sim, config.robustness, config.threads);
+      const Walker walker = problem.walker(ind->genes);
+      CandidateCheck k{check_robustness(walker, problem.settings().sim, config.robustness, config.threads), {}};
+      if (k.robustness.passed && config.certify.required)
+        k.certificate = certify_walker(walker, certify_settings(problem.settings().sim));
+      return k;
     };
     RobustnessCache::iterator hit;
     if (cache && (hit = cache->find(ind->genes)) == cache->end()) hit = cache->emplace(ind->genes, check()).first;
-    const RobustnessCheck report = cache ? hit->second : check();
-    if (seen.size() == 1) c = {ind->genes, ind->evaluation.fitness, report, false, 0, 0};
-    if (report.passed) {
+    const CandidateCheck report = cache ? hit->second : check();
+    if (seen.size() == 1) c = {ind->genes, ind->evaluation.fitness, report.robustness, false, report.certificate, 0, 0};
+    if (report.robustness.passed && (!report.certificate || report.certificate->certified)) {
       c.genes = ind->genes;
       c.fitness = ind->evaluation.fitness;
-      c.report = report;
+      c.report = report.robustness;
+      c.certificate = report.certificate;
       c.robust = true;
       break;
     }

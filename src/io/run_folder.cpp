@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/certificate_json.hpp"
 #include "io/evolution_csv.hpp"
 #include "io/experiment_config_json.hpp"
 #include "io/experiment_config_toml.hpp"
@@ -45,6 +46,7 @@ json winner_choice_json(const evolve::Winner& w, const ga::GaState& state, const
                  {"candidates_rejected", w.candidates_rejected}};
   if (w.curriculum_step) report["slope_curriculum_step"] = *w.curriculum_step;
   if (w.reached) report["reached"] = *w.reached;
+  if (w.certificate) report["certificate"] = certificate_summary_json(*w.certificate);
   if (w.refined) report["refined"] = {{"robust", w.refined->robust}, {"steps", w.refined->steps}};
   return report;
 }

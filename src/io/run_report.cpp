@@ -46,6 +46,7 @@ std::vector<std::pair<std::string, std::string>> metric_rows(const RunResults& r
           {"noise floor", num(g.noise_floor)},
           {"cost of transport", num(g.cost_of_transport)},
           {"passed the robustness check", s.robust ? "yes" : "no"},
+          {"certified", r.certificate ? r.certificate->verdict_line() : "not checked"},
           {"slope (rad)", num(r.walker.slope)}};
 }
 
@@ -70,10 +71,12 @@ std::string RunSummary::verdict_line() const {
   std::ostringstream s;
   s.precision(3);
   s << "walks " << steps << " steps (" << outcome << "), ";
-  if (period) s << "period " << *period << ", transient " << transient_steps.value_or(0) << " steps, ";
+  if (period) s << "periodic (period " << *period << "), transient " << transient_steps.value_or(0) << " steps, ";
   else s << "not periodic, ";
-  if (std::isnan(max_multiplier)) s << "max |multiplier| unknown";
-  else s << "max |multiplier| " << max_multiplier << (stable ? " (stable)" : " (unstable)");
+  if (!std::isnan(max_multiplier)) s << (stable ? "stable, " : "not stable, ");
+  if (certified) s << (*certified ? "certified, " : "not certified (" + failed_check + "), ");
+  if (std::isnan(max_multiplier)) s << "max |λ| unknown";
+  else s << "max |λ| " << max_multiplier;
   return s.str();
 }
 
@@ -90,6 +93,10 @@ RunSummary summarise_run(const RunResults& r) {
   s.periodic = r.gait.outcome == analysis::GaitOutcome::periodic;
   s.stable = analysis::judge(r.gait).stable;
   s.robust = r.robust;
+  if (r.certificate) {
+    s.certified = r.certificate->certified;
+    if (const auto* f = r.certificate->first_failure()) s.failed_check = f->name;
+  }
   return s;
 }
 
@@ -106,7 +113,7 @@ std::string report_markdown(const RunResults& r, const fs::path& dir) {
   for (const char* f : figures)
     if (fs::exists(dir / "figures" / (std::string(f) + ".png"))) md << "![" << f << "](figures/" << f << ".png)\n";
   md << "\nFiles: `best.json` (the walker), `evolution.csv`, `gait.json`, `return_map.csv`, `summary.json`, "
-        "`trajectory.csv`, `events.csv`, `figures/` (PNG, SVG, .gp, .dat), `config.json` (the effective config).\n";
+        "`trajectory.csv`, `events.csv`, `certificate.json`, `figures/` (PNG, SVG, .gp, .dat), `config.json` (the effective config).\n";
   return md.str();
 }
 

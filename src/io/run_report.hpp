@@ -9,6 +9,7 @@
 #include <string>
 
 #include "analysis/gait_analysis.hpp"
+#include "evolve/certify.hpp"
 #include "model/walker.hpp"
 #include "sim/simulate.hpp"
 
@@ -21,7 +22,10 @@ struct RunSummary {
   std::optional<int> transient_steps;  // none when not periodic
   double max_multiplier = 0.0;   // NaN when unknown
   bool periodic = false, stable = false, robust = false;
-  std::string verdict_line() const;  // "walks 300 steps, period 1, transient 10, max |multiplier| 0.37"
+  std::optional<bool> certified;       // none when the walker was not certified
+  std::string failed_check;            // the certificate's first failed check
+  // "walks 300 steps (walking), periodic (period 1), transient 10 steps, stable, certified, max |λ| 0.37"
+  std::string verdict_line() const;
 };
 
 // What one run found: its long simulation, the analysis of its best walker's gait, that walker.
@@ -30,6 +34,7 @@ struct RunResults {
   analysis::GaitAnalysis gait;
   Walker walker;
   bool robust = false;  // the walker passed the robustness check
+  std::optional<evolve::Certificate> certificate;
 };
 
 RunSummary summarise_run(const RunResults& results);

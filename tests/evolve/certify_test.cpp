@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "evolve/certify.hpp"
@@ -36,6 +39,24 @@ TEST(Certify, APeriodOneWalkerWhoseModelsAgreeIsCertified) {
   EXPECT_LE(std::fabs(c.max_multiplier - c.exact_max_multiplier), c.settings.multiplier_tolerance);
   EXPECT_LE(c.fixed_point_distance, c.settings.fixed_point_tolerance);
   EXPECT_EQ(c.verdict_line().rfind("certified: period 1, stable", 0), 0u) << c.verdict_line();
+  // The verdict its provenance records (scripts/certify-walkers) is this one.
+  const auto recorded = io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/slope0.05-push.json").provenance;
+  EXPECT_EQ(recorded.at("certificate").at("verdict").get<std::string>(), c.verdict_line());
+}
+
+TEST(Certify, EveryShippedGeneWalkerRecordsItsVerdict) {
+  int recorded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PDW_SOURCE_ROOT) + "/assets/walkers")) {
+    const nlohmann::json doc = nlohmann::json::parse(std::ifstream(entry.path()));
+    if (doc.contains("mechanism")) continue;  // the exact model's own files: no ODE walker to certify
+    ASSERT_TRUE(doc.at("provenance").contains("certificate")) << entry.path() << ": run scripts/certify-walkers";
+    const auto& c = doc["provenance"]["certificate"];
+    EXPECT_TRUE(c.at("certified").is_boolean()) << entry.path();
+    // A walker kept without a certificate says which check it fails.
+    EXPECT_EQ(c.at("failed_check").is_string(), !c.at("certified").get<bool>()) << entry.path();
+    ++recorded;
+  }
+  EXPECT_GE(recorded, 12);
 }
 
 TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {

@@ -223,5 +223,38 @@ TEST(EvolutionRun, ARefinedWalkerThatIsNotRobustDoesNotReplaceTheGasBest) {
   EXPECT_EQ(w.fitness, ga::current_best(store.last("")).individual.evaluation.fitness);
 }
 
+TEST(EvolutionRun, WithCertifyRequiredTheWinnerCarriesItsCertificate) {
+  auto config = pdw_test::seeded_config();  // slope0.05-push at its own slope: certified there
+  config.ga.generations = 0;
+  config.certify.required = true;
+  pdw_test::MemoryStore store;
+  const EvolveOutcome out = run_evolution(config, store);
+  const Winner& w = store.winners.at("").winner;
+  ASSERT_TRUE(w.certificate);
+  EXPECT_EQ(w.robust, w.robustness.passed && w.certificate->certified) << w.certificate->verdict_line();
+  ASSERT_TRUE(out.certificate);
+  EXPECT_EQ(out.certificate->certified, w.certificate->certified);
+}
+
+TEST(EvolutionRun, ARobustWinnerThatIsNotCertifiedDoesNotCount) {
+  // slope0.1-rest walks at its slope, robust at 2 steps, but its ODE walk never settles.
+  auto config = pdw_test::seeded_config();
+  config.problem.slope = 0.1;
+  config.start_from = {pdw_test::shipped_walker("slope0.1-rest.json")};
+  config.problem.evolve_push = false;
+  config.ga.population = 2;
+  config.ga.generations = 0;
+  config.certify.required = true;
+  pdw_test::MemoryStore store;
+  run_evolution(config, store);
+  const Winner& w = store.winners.at("").winner;
+  ASSERT_TRUE(w.certificate);
+  EXPECT_TRUE(w.robustness.passed);
+  EXPECT_FALSE(w.certificate->certified);
+  ASSERT_NE(w.certificate->first_failure(), nullptr);
+  EXPECT_EQ(w.certificate->first_failure()->name, "periodic");
+  EXPECT_FALSE(w.robust);
+}
+
 }  // namespace
 }  // namespace pdw::evolve

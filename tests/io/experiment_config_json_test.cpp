@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "evolve/experiment_fields.hpp"
 #include "io/walker_file.hpp"
 
 namespace pdw::io {
@@ -26,9 +27,9 @@ evolve::ExperimentConfig unusual_config() {
 
 TEST(ExperimentConfigJson, TheEchoIsLaidOutAsTheTomlFile) {
   const auto j = to_json(unusual_config());
-  for (const char* section : {"walker", "sim", "ga", "stage", "curriculum", "refine", "goal", "robustness"})
+  for (const char* section : {"walker", "sim", "ga", "stage", "curriculum", "refine", "goal", "robustness", "certify"})
     EXPECT_TRUE(j.contains(section)) << section;
-  EXPECT_EQ(j.size(), 8u);
+  EXPECT_EQ(j.size(), evolve::config_sections().size());  // one table per section of the field table
   EXPECT_EQ(j["ga"]["seed"], 77);
   EXPECT_EQ(j["ga"]["mutation_step"], "fixed");
   EXPECT_EQ(j["stage"].size(), 3u);

@@ -20,10 +20,28 @@ TEST(RunReport, NoPeriodReadsNone) {
   const RunSummary s = summarise_run(r);
   EXPECT_FALSE(s.period);
   EXPECT_FALSE(s.transient_steps);
-  EXPECT_EQ(s.verdict_line(), "walks 20 steps (walking), not periodic, max |multiplier| unknown");
+  EXPECT_EQ(s.verdict_line(), "walks 20 steps (walking), not periodic, max |λ| unknown");
   const std::string md = report_markdown(r, "/nonexistent");
   EXPECT_NE(md.find("| period (steps) | none |"), std::string::npos) << md;
   EXPECT_NE(md.find("| transient (steps) | none |"), std::string::npos) << md;
+}
+
+TEST(RunReport, TheHeadlineSaysWhetherTheWalkerIsCertifiedAndWhichCheckFailed) {
+  RunResults r = not_periodic();
+  r.certificate = evolve::Certificate{};
+  r.certificate->checks = {{"periodic", false, "not periodic"}, {"orbit", false, "not run"}};
+  EXPECT_EQ(summarise_run(r).verdict_line(), "walks 20 steps (walking), not periodic, not certified (periodic), max |λ| unknown");
+  RunSummary s;
+  s.steps = 300;
+  s.outcome = "walking";
+  s.period = 2;
+  s.transient_steps = 18;
+  s.max_multiplier = 0.2123;
+  s.stable = true;
+  s.certified = true;
+  EXPECT_EQ(s.verdict_line(), "walks 300 steps (walking), periodic (period 2), transient 18 steps, stable, certified, max |λ| 0.212");
+  const std::string md = report_markdown(r, "/nonexistent");
+  EXPECT_NE(md.find("| certified | not certified: periodic: not periodic |"), std::string::npos) << md;
 }
 
 }  // namespace
