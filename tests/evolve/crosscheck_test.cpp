@@ -61,5 +61,42 @@ TEST(Crosscheck, BadSettingsAreRefusedNamingThem) {
   EXPECT_THROW(crosscheck_walker(shipped("slope0.05-push.json"), s), std::invalid_argument);
 }
 
+// Measured (docs/crosscheck.md): at dt 0.001 one stride differs by 2.0e-4 in period and 8.6e-4 in
+// state, the orbit by 2.1e-3 in state, max |lambda| 0.4224 in both; halving dt halves them.  The
+// bounds leave 1.5-2x room; a first-order method reads an order near 1.
+TEST(Crosscheck, AShippedWalkerAgreesWithTheExactModelAtFirstOrderInDt) {
+  CrosscheckSettings s = default_crosscheck_settings();
+  s.dts = {0.001, 0.0005};
+  s.sim.coulomb_friction = 1000;  // docs/model.md, "Why Coulomb friction"
+  const WalkerCrosscheck r = crosscheck_walker(shipped("slope0.05-push.json"), s);
+  ASSERT_TRUE(r.exact_cycle.found) << r.exact_cycle.failure;
+  EXPECT_EQ(r.exact_cycle.period, 1);
+  ASSERT_EQ(r.ode.size(), 2u);
+  const OdeCrosscheck& coarse = r.ode[0];
+  ASSERT_TRUE(coarse.cycle.found) << coarse.cycle.failure;
+  EXPECT_LT(coarse.stride_difference.period, 4e-4);
+  EXPECT_LT(coarse.stride_difference.section, 1.5e-3);
+  EXPECT_LT(coarse.cycle_difference.period, 2e-4);
+  EXPECT_LT(coarse.cycle_difference.section, 3e-3);
+  EXPECT_LT(coarse.first_step_difference.period, 8e-4);
+  EXPECT_NEAR(coarse.cycle.max_multiplier, r.exact_cycle.max_multiplier, 0.01);
+  EXPECT_NEAR(r.orders.stride_section[0], 1.0, 0.2);
+  EXPECT_NEAR(r.orders.cycle_section[0], 1.0, 0.2);
+  EXPECT_NEAR(r.orders.first_step_period[0], 1.0, 0.2);
+}
+
+// With unbounded friction the ODE walker converges to another walker: the state differences stay
+// at ~3e-2 as dt halves (order ~0.05, measured) and the multiplier is 0.394, not 0.422.
+TEST(Crosscheck, WithUnboundedFrictionTheStatesDoNotConverge) {
+  CrosscheckSettings s = default_crosscheck_settings();
+  s.dts = {0.001, 0.0005};
+  s.sim.coulomb_friction = 0;
+  const WalkerCrosscheck r = crosscheck_walker(shipped("slope0.05-push.json"), s);
+  ASSERT_TRUE(r.ode[0].cycle.found) << r.ode[0].cycle.failure;
+  EXPECT_GT(r.ode[1].cycle_difference.section, 1e-2);
+  EXPECT_LT(r.orders.cycle_section[0], 0.3);
+  EXPECT_GT(std::abs(r.ode[0].cycle.max_multiplier - r.exact_cycle.max_multiplier), 0.02);
+}
+
 }  // namespace
 }  // namespace pdw::evolve
