@@ -22,6 +22,8 @@ add_library(pdw_evolve STATIC
   evolution_run.cpp
   resume_check.cpp
   certify.cpp
+  basin.cpp
+  stability_fitness.cpp
   walker_sweep.cpp
   walker_analysis.cpp
   crosscheck.cpp

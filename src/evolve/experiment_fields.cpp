@@ -101,6 +101,17 @@ std::vector<ConfigField> make_config_fields() {
                [](C& c, const SettingValue& v) { c.start_from = std::get<std::vector<StartWalker>>(v); }});
   f.push_back(boolean<C>("walker.stance_knee_latch", [](auto& c) -> auto& { return c.problem.stance_knee_latch; }, false,
                          "hold the stance knee straight from its knee strike to the other heel strike"));
+  f.push_back({"walker.fitness",
+               {SettingType::choice, 0, 0, 0, 0, {"paper", "stability"}, "",
+                "paper: equation 2 on the ODE walk; stability: the gait's period-1 orbit in the exact model "
+                "(found, max |multiplier|, stable margin up the slope; docs/evolve.md)"},
+               std::string("paper"),
+               [](const C& c) -> SettingValue {
+                 return std::string(c.problem.fitness == FitnessMode::stability ? "stability" : "paper");
+               },
+               [](C& c, const SettingValue& v) {
+                 c.problem.fitness = std::get<std::string>(v) == "stability" ? FitnessMode::stability : FitnessMode::paper;
+               }});
   // [sim]
   f.push_back(number<C>("sim.dt", [](auto& c) -> auto& { return c.problem.sim.dt; }, 1e-6, 0.1, 0.005, "time units",
                         "integration step of GA evaluations; winners are re-checked at robustness.second_dt"));
@@ -187,6 +198,13 @@ std::vector<ConfigField> make_config_fields() {
                         "time units", "a variant at this integration step"));
   f.push_back(integer<C>("robustness.candidates", [](auto& c) -> auto& { return c.robustness_candidates; }, 1, 1000, 5, "",
                          "the best this many distinct genomes are checked, fittest first"));
+  // [stability]
+  f.push_back(integer<C>("stability.walk_steps", [](auto& c) -> auto& { return c.problem.stability.walk_steps; }, 1, 100000,
+                         40, "steps", "the exact model's walk from the start (walker.fitness = \"stability\")"));
+  f.push_back(number<C>("stability.margin_step", [](auto& c) -> auto& { return c.problem.stability.margin_step; }, 1e-6, 0.5,
+                        0.01, "rad", "slope step of the orbit's continuation up the slope"));
+  f.push_back(integer<C>("stability.margin_steps", [](auto& c) -> auto& { return c.problem.stability.margin_steps; }, 0, 1000,
+                         4, "", "continuation steps looked at (the stable margin is capped at their sum)"));
   // [certify]
   f.push_back(boolean<C>("certify.required", [](auto& c) -> auto& { return c.certify.required; }, false,
                          "a winner counts only when certified (periodic, stable, the same in the exact model and at "
@@ -239,6 +257,9 @@ const std::vector<ConfigSection>& config_sections() {
       {"robustness",
        "A walker counts when it also walks with perturbed genes and slope, and at a second time step\n"
        "(docs/evolve.md)."},
+      {"stability",
+       "Beyond the paper, with walker.fitness = \"stability\": score = steps/walk_steps + (orbit found: 1\n"
+       "+ 2*max(0, 1 - max|multiplier|) + stable margin / (margin_step*margin_steps)), in the exact model."},
       {"certify",
        "Beyond the paper: the winner of each phase (the run, each curriculum step, the final step) counts\n"
        "only when its gait is certified (docs/certify.md); pdw run certifies its walker either way."}};

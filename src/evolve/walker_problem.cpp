@@ -63,7 +63,37 @@ double WalkerProblem::cost_hint(const ga::Evaluation& previous) const {
   return m ? m->sim_time : 0.0;
 }
 
+const char* to_string(FitnessMode mode) { return mode == FitnessMode::stability ? "stability" : "paper"; }
+
+FitnessMode parse_fitness_mode(const std::string& name) {
+  if (name == "paper") return FitnessMode::paper;
+  if (name == "stability") return FitnessMode::stability;
+  throw std::invalid_argument("fitness '" + name + "': expected paper or stability");
+}
+
+namespace {
+
+// The stability score at each slope offset: fitness their mean, the walk reported the shortest.
+ga::Evaluation evaluate_stability(Walker w, const WalkerProblemSettings& settings) {
+  ga::Evaluation e;
+  double sum = 0.0;
+  std::optional<StabilityScore> reported;
+  for (double offset : settings.slope_offsets) {
+    w.slope = settings.slope + offset;
+    const StabilityScore s = stability_score(w, settings.stability);
+    sum += s.fitness;
+    if (!reported || s.steps < reported->steps) reported = s;
+  }
+  e.metrics = WalkerMetrics{static_cast<double>(reported->steps), reported->distance, reported->time}.values();
+  e.outcome = static_cast<int>(reported->steps >= settings.stability.walk_steps ? Outcome::walking : Outcome::fell);
+  e.fitness = sum / static_cast<double>(settings.slope_offsets.size());
+  return e;
+}
+
+}  // namespace
+
 ga::Evaluation WalkerProblem::evaluate(std::span<const double> genes, const ga::EvaluationContext& context) const {
+  if (settings_.fitness == FitnessMode::stability) return evaluate_stability(walker(genes), settings_);
   const SimSettings sim = stage_sim(context.parameter);
   const FitnessWeights& weights = settings_.stages.at(static_cast<std::size_t>(context.parameter)).weights;
   ga::Evaluation e;

@@ -10,6 +10,7 @@
 
 #include "evolve/fitness.hpp"
 #include "evolve/walker_metrics.hpp"
+#include "evolve/stability_fitness.hpp"
 #include "ga/problem.hpp"
 #include "model/walker.hpp"
 #include "model/walker_genes.hpp"
@@ -22,6 +23,12 @@ struct StageSimulation {
   int max_steps = 0;       // or a step limit (0 = none)
   FitnessWeights weights;
 };
+
+// What a genome is scored by: equation 2 on its ODE walk (the paper), or its gait's stability in
+// the exact model (stability_fitness.hpp; metrics then of the exact model's walk).
+enum class FitnessMode : int { paper, stability };
+const char* to_string(FitnessMode mode);          // "paper", "stability"
+FitnessMode parse_fitness_mode(const std::string& name);  // throws std::invalid_argument
 
 struct WalkerProblemSettings {
   double slope = 0.2974;
@@ -37,6 +44,8 @@ struct WalkerProblemSettings {
   std::vector<double> slope_offsets{0.0};
   SimSettings sim;                // dt, fall and stall limits...; max_time/max_steps come from the stage
   std::vector<StageSimulation> stages{StageSimulation{}};  // indexed by the GA stage's parameter
+  FitnessMode fitness = FitnessMode::paper;
+  StabilitySettings stability;    // with FitnessMode::stability
 };
 
 class WalkerProblem final : public ga::Problem {

@@ -37,11 +37,19 @@ void members(S& s, F&& f) {
 }
 
 template <class S, class F>
+  requires std::same_as<std::remove_const_t<S>, evolve::StabilitySettings>
+void members(S& s, F&& f) {
+  auto& [walk_steps, margin_step, margin_steps] = s;
+  f(walk_steps), f(margin_step), f(margin_steps);
+}
+
+template <class S, class F>
   requires std::same_as<std::remove_const_t<S>, evolve::WalkerProblemSettings>
 void members(S& s, F&& f) {
-  auto& [slope, gravity, evolve_push, theta_max, stance_knee_latch, fixed_push, push_max, slope_offsets, sim, stages] = s;
+  auto& [slope, gravity, evolve_push, theta_max, stance_knee_latch, fixed_push, push_max, slope_offsets, sim, stages, fitness,
+         stability] = s;
   f(slope), f(gravity), f(evolve_push), f(theta_max), f(stance_knee_latch), f(fixed_push), f(push_max),
-      f(slope_offsets), f(sim), f(stages);
+      f(slope_offsets), f(sim), f(stages), f(fitness), f(stability);
 }
 
 template <class T>

@@ -1,0 +1,57 @@
+// The basin of a walker's start in the exact model: the walker's own start converges onto its
+// orbit (that is where the orbit was found), a start with no push at all does not walk there, and
+// a walker with no orbit, or an empty grid, is an error.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "evolve/basin.hpp"
+#include "io/walker_file.hpp"
+
+namespace pdw::evolve {
+namespace {
+
+Walker shipped(const std::string& name) {
+  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json", true).walker;
+}
+
+TEST(Basin, TheWalkersOwnStartConvergesAndTheGridIsThetaMajor) {
+  const Walker w = shipped("slope0.05-push");  // theta 0.5967, push 0.3106
+  BasinSettings s;
+  s.thetas = {0.3, w.genes.theta};
+  s.pushes = {0.0, w.options.initial_push};
+  s.threads = 2;
+  const Basin b = measure_basin(w, s);
+  EXPECT_EQ(b.period, 1);
+  ASSERT_EQ(b.orbit.size(), 1u);
+  EXPECT_LT(b.max_multiplier, 1.0);
+  ASSERT_EQ(b.cells.size(), 4u);
+  const BasinCell& own = b.cells[3];
+  EXPECT_EQ(own.theta, w.genes.theta);
+  EXPECT_EQ(own.push, w.options.initial_push);
+  EXPECT_EQ(own.outcome, BasinOutcome::converged) << own.distance << " " << own.failure;
+  EXPECT_LE(own.distance, s.tolerance);
+  EXPECT_EQ(b.cells[1].theta, 0.3);
+  EXPECT_EQ(b.cells[1].push, w.options.initial_push);
+  // From rest at 0.3 rad the walker does not reach its gait (docs/certify.md's basin).
+  EXPECT_NE(b.cells[0].outcome, BasinOutcome::converged);
+  // The same cells on one thread.
+  s.threads = 1;
+  const Basin one = measure_basin(w, s);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(one.cells[i].outcome, b.cells[i].outcome);
+    EXPECT_EQ(one.cells[i].steps, b.cells[i].steps);
+  }
+}
+
+TEST(Basin, NoOrbitOrAnEmptyGridIsAnError) {
+  BasinSettings s;
+  s.thetas = {0.3};
+  s.pushes = {0.0};
+  EXPECT_THROW(measure_basin(shipped("paper-table1"), s), std::runtime_error);  // falls after 2 steps
+  s.pushes.clear();
+  EXPECT_THROW(measure_basin(shipped("slope0.05-push"), s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pdw::evolve
