@@ -1,0 +1,15 @@
+# The suite's run of the core libraries under AddressSanitizer + UndefinedBehaviorSanitizer: a build
+# of its own (BUILD/sanitize-core) of the libraries that need neither ODE nor the renderer, their
+# tests and the file parsers' fuzz short runs (`scripts/sanitize address --core`), so a plain
+# `ctest` (and CI) catches memory errors and undefined behaviour there.  The whole suite sanitized
+# is `scripts/sanitize address` (docs/reliability.md).  Not inside a sanitizer build itself.
+option(PDW_SANITIZER_TESTS "Add the test that builds and runs the core libraries' tests under ASan+UBSan" ON)
+if(PDW_SANITIZE OR NOT PDW_SANITIZER_TESTS)
+  return()
+endif()
+add_test(NAME Sanitizers.AddressUndefinedCore COMMAND ${PDW_SOURCE_ROOT}/scripts/sanitize address --core)
+# It builds on every core (scripts/sanitize runs nproc jobs), so ctest runs nothing beside it.
+set_tests_properties(Sanitizers.AddressUndefinedCore PROPERTIES
+  ENVIRONMENT "PDW_SANITIZE_TREE=${CMAKE_BINARY_DIR}/sanitize-core"
+  PROCESSORS 2
+  TIMEOUT 1800)
