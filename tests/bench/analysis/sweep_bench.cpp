@@ -20,6 +20,7 @@
 #include "evolve/kneed_walk.hpp"
 #include "evolve/walker_sweep.hpp"
 #include "io/mechanism_file.hpp"
+#include "../bench_clock.hpp"
 
 namespace {
 
@@ -27,37 +28,7 @@ using namespace pdw::analysis;
 
 volatile double sink;  // keeps the baselines' strides from being optimised away
 
-struct Seconds {
-  double wall = 0.0, cpu = 0.0;
-};
-
-double cpu_now() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-template <class F>
-Seconds timed(F&& f) {
-  const auto w0 = std::chrono::steady_clock::now();
-  const double c0 = cpu_now();
-  f();
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(), cpu_now() - c0};
-}
-
-// The mean cost of one call of `f`, over at least `min_seconds` of CPU.
-template <class F>
-Seconds per_call(F&& f, double min_seconds) {
-  int calls = 0;
-  Seconds total;
-  while (total.cpu < min_seconds) {
-    const Seconds s = timed(f);
-    total.wall += s.wall;
-    total.cpu += s.cpu;
-    ++calls;
-  }
-  return {total.wall / calls, total.cpu / calls};
-}
+using pdw::bench::Seconds, pdw::bench::per_call, pdw::bench::timed;
 
 std::vector<double> grid(double a, double step, int n) {
   std::vector<double> s;

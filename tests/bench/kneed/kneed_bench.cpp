@@ -21,6 +21,7 @@
 #include "evolve/walker_analysis.hpp"
 #include "evolve/walker_stride_map.hpp"
 #include "io/mechanism_file.hpp"
+#include "../bench_clock.hpp"
 
 namespace {
 
@@ -28,31 +29,7 @@ using namespace pdw;
 
 volatile double sink;  // keeps the strides from being optimised away
 
-struct Seconds {
-  double wall = 0.0, cpu = 0.0;
-};
-
-double cpu_now() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// The mean cost of one call of `f`, over at least `min_seconds` of CPU.
-template <class F>
-Seconds per_call(F&& f, double min_seconds) {
-  int calls = 0;
-  Seconds total;
-  while (total.cpu < min_seconds) {
-    const auto w0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_now();
-    f();
-    total.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    total.cpu += cpu_now() - c0;
-    ++calls;
-  }
-  return {total.wall / calls, total.cpu / calls};
-}
+using pdw::bench::Seconds, pdw::bench::per_call;
 
 void row(const char* what, Seconds s, const char* note = "") {
   std::printf("%-68s %11.6f %11.6f  %s\n", what, s.cpu, s.wall, note);
