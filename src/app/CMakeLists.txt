@@ -10,7 +10,7 @@ add_library(pdw_cli OBJECT ${PDW_CLI_SOURCES})
 target_include_directories(pdw_cli PUBLIC ${PDW_SOURCE_ROOT}/src)
 target_link_libraries(pdw_cli PUBLIC CLI11::CLI11 pdw_core)
 # Every library that exists is linked; subcommands use what they need.
-foreach(lib pdw_io pdw_model pdw_sim pdw_ga pdw_evolve pdw_analysis pdw_render pdw_walker_video pdw_plot pdw_mpi)
+foreach(lib pdw_io pdw_model pdw_sim pdw_ga pdw_evolve pdw_analysis pdw_render pdw_walker_video pdw_plot pdw_walker_mpi)
   if(TARGET ${lib})
     target_link_libraries(pdw_cli PUBLIC ${lib})
   endif()

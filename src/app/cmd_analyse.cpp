@@ -19,6 +19,7 @@
 #include "app/command_registry.hpp"
 #include "app/setting_flags.hpp"
 #include "io/gait_files.hpp"
+#include "io/output_schema.hpp"
 
 namespace {
 
@@ -121,7 +122,8 @@ void run(const Options& o) {
     std::cout << pdw::io::gait_json(report, walk.source).dump(2) << "\n";
   } else {
     pdw::io::write_gait_files(o.out, report, walk.source);
-    std::cerr << "pdw analyse: wrote " << o.out << "/gait.json, " << o.out << "/return_map.csv\n";
+    namespace file = pdw::io::schema::file;
+    std::cerr << "pdw analyse: wrote " << o.out << "/" << file::gait_json << ", " << o.out << "/" << file::return_map_csv << "\n";
   }
   if (o.assert_periodic) {
     const analysis::PeriodicityVerdict v = analysis::judge(report);

@@ -9,6 +9,7 @@
 #include "evolve/certify.hpp"
 #include "io/atomic_file.hpp"
 #include "io/certificate_json.hpp"
+#include "io/output_schema.hpp"
 #include "io/walker_file.hpp"
 
 namespace {
@@ -29,9 +30,9 @@ void run(const Options& o) {
     std::cout << (check.passed ? "  pass  " : "  FAIL  ") << check.name << ": " << check.detail << "\n";
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
-    pdw::io::write_file_atomically(std::filesystem::path(o.out) / "certificate.json",
+    pdw::io::write_file_atomically(std::filesystem::path(o.out) / pdw::io::schema::file::certificate_json,
                                    pdw::io::certificate_json(c).dump(2) + "\n");
-    std::cerr << "pdw certify: wrote " << o.out << "/certificate.json\n";
+    std::cerr << "pdw certify: wrote " << o.out << "/" << pdw::io::schema::file::certificate_json << "\n";
   }
   std::cout << "pdw certify: " << o.walker_file << ": " << c.verdict_line() << "\n";
   if (!c.certified) throw pdw::app::CommandFailed("pdw certify: " + o.walker_file + " is not certified", 1);

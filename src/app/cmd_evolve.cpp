@@ -5,6 +5,7 @@
 #include "app/evolve_into.hpp"
 #include "app/field_flags.hpp"
 #include "io/experiment_config_toml.hpp"
+#include "io/output_schema.hpp"
 #include "io/walker_file.hpp"
 
 namespace {
@@ -40,7 +41,7 @@ void add(CLI::App& app) {
       }
     }
     const auto r = pdw::app::evolve_into(c, o->out, o->resume);
-    std::cout << "pdw evolve: best walker " << (std::filesystem::path(o->out) / "best.json").string() << " walks "
+    std::cout << "pdw evolve: best walker " << (std::filesystem::path(o->out) / pdw::io::schema::file::best_json).string() << " walks "
               << r.best_steps << " steps"
               << (r.robust ? " (passed the robustness check" : " (did NOT pass the robustness check")
               << (c.certify.required ? (r.robust ? " and is certified" : " and the certificate") : "")

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <iostream>
 
-#include "app/assets.hpp"
 #include "app/command_registry.hpp"
 #include "app/evolve_into.hpp"
 #include "app/setting_flags.hpp"
@@ -18,13 +17,16 @@
 #include "io/atomic_file.hpp"
 #include "io/experiment_config_toml.hpp"
 #include "io/gait_files.hpp"
+#include "io/output_schema.hpp"
 #include "io/run_report.hpp"
+#include "io/shipped_assets.hpp"
 #include "io/sim_outputs.hpp"
 #include "render/plot/plot_directory.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace file = pdw::io::schema::file;
 using pdw::app::CommandFailed;
 
 struct Options {
@@ -50,8 +52,8 @@ struct Job {
 // The config to run: --config, else the shipped quick.toml beside this pdw.
 std::string config_file(const Options& o) {
   if (!o.config.empty()) return o.config;
-  const auto assets = pdw::app::assets_dir();
-  if (!assets) throw CommandFailed("no --config given, and the shipped configs/quick.toml is not found (" + pdw::app::assets_note() + ")", 2);
+  const auto assets = pdw::io::assets_dir();
+  if (!assets) throw CommandFailed("no --config given, and the shipped configs/quick.toml is not found (" + pdw::io::assets_note() + ")", 2);
   return (*assets / "configs" / "quick.toml").string();
 }
 
@@ -73,7 +75,7 @@ Job prepare(const Options& o) {
 #if defined(PDW_HAS_RENDER)
   pdw::app::VideoJob video;
   video.render = job.video;
-  video.mp4 = (job.dir / "gait.mp4").string();
+  video.mp4 = (job.dir / file::gait_mp4).string();
   try {
     pdw::app::check_video_job(video);
   } catch (const CommandFailed& e) {
@@ -94,8 +96,9 @@ void analyse(const Job& job, const pdw::Walker& walker, const std::string& walke
   results.gait = pdw::evolve::analyse_walker(walker, settings.sim, job.analyse_steps);
   pdw::io::write_gait_files(job.dir, results.gait, pdw::io::walker_gait_source(walker_file, walker, settings.sim));
   results.certificate = pdw::evolve::certify_walker(walker, settings, &results.gait);
-  pdw::io::write_file_atomically(job.dir / "certificate.json", pdw::io::certificate_json(*results.certificate).dump(2) + "\n");
-  std::cerr << "pdw run: wrote " << (job.dir / "gait.json").string() << ", return_map.csv, certificate.json ("
+  pdw::io::write_file_atomically(job.dir / file::certificate_json, pdw::io::certificate_json(*results.certificate).dump(2) + "\n");
+  std::cerr << "pdw run: wrote " << (job.dir / file::gait_json).string() << ", " << file::return_map_csv << ", "
+            << file::certificate_json << " ("
             << results.certificate->verdict_line() << ")\n";
 }
 
@@ -109,7 +112,8 @@ pdw::SimResult simulate(const Job& job, const pdw::Walker& walker, const std::st
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   pdw::io::write_simulation(job.dir, r, pdw::io::simulation_summary(r, walker_file, walker, s, wall));
   std::cerr << "pdw run: " << pdw::to_string(r.outcome) << " after " << r.steps << " steps, " << r.sim_time
-            << " time units (" << r.reason << "); wrote summary.json, trajectory.csv, events.csv\n";
+            << " time units (" << r.reason << "); wrote " << file::summary_json << ", " << file::trajectory_csv << ", "
+            << file::events_csv << "\n";
   return r;
 }
 
@@ -117,7 +121,7 @@ void run(const Options& o) {
   const Job job = prepare(o);
   stage(1, "evolve (" + config_file(o) + ")");
   const auto evolved = pdw::app::evolve_into(job.config, job.dir, job.resume);
-  const std::string best = (job.dir / "best.json").string();
+  const std::string best = (job.dir / file::best_json).string();
   stage(2, "analyse and certify the best walker: period, transient, Floquet multipliers, the exact model, other settings");
   pdw::io::RunResults results{{}, {}, evolved.walker, evolved.robust, {}};
   analyse(job, evolved.walker, best, results);
@@ -133,8 +137,8 @@ void run(const Options& o) {
     video.walker = evolved.walker;
     video.render = job.video;
     video.seconds = job.video_seconds;
-    video.mp4 = (job.dir / "gait.mp4").string();
-    if (stepped) video.filmstrip = (job.dir / "filmstrip.png").string();
+    video.mp4 = (job.dir / file::gait_mp4).string();
+    if (stepped) video.filmstrip = (job.dir / file::filmstrip_png).string();
     pdw::app::make_video(video);
   }
 #endif
@@ -142,16 +146,17 @@ void run(const Options& o) {
   const auto plots = pdw::plot::plot_directory(job.dir);
   for (const auto& f : plots.failures) std::cerr << "pdw run: figure failed: " << f << "\n";
   stage(6, "write report.md and report.html");
-  pdw::io::write_file_atomically(job.dir / "report.md", pdw::io::report_markdown(results, job.dir));
-  pdw::io::write_file_atomically(job.dir / "report.html", pdw::io::report_html(results, job.dir));
-  std::cout << "pdw run: results in " << job.dir.string() << "/ (report.html, report.md, best.json, gait.mp4, figures/)\n"
+  pdw::io::write_file_atomically(job.dir / file::report_md, pdw::io::report_markdown(results, job.dir));
+  pdw::io::write_file_atomically(job.dir / file::report_html, pdw::io::report_html(results, job.dir));
+  std::cout << "pdw run: results in " << job.dir.string() << "/ (" << file::report_html << ", " << file::report_md << ", "
+            << file::best_json << ", " << file::gait_mp4 << ", figures/)\n"
             << "pdw run: the best walker " << pdw::io::summarise_run(results).verdict_line() << "\n";
 }
 
 void add(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("run", "The main job: evolve, analyse, render and plot the best walker, and write a report");
-  const auto assets = pdw::app::assets_dir();
+  const auto assets = pdw::io::assets_dir();
   cmd->add_option("--config", o->config,
                   "Experiment config: TOML, or the config.json of a run (default: " +
                       (assets ? (*assets / "configs" / "quick.toml").string() : "the shipped quick.toml, not found") + ")")

@@ -5,6 +5,7 @@
 
 #include "app/command_registry.hpp"
 #include "app/setting_flags.hpp"
+#include "io/output_schema.hpp"
 #include "io/sim_outputs.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "io/mechanism_file.hpp"
@@ -80,9 +81,10 @@ void run(const Options& o) {
   }
   const std::filesystem::path dir(o.out);
   pdw::io::write_simulation(dir, r, summary);
+  namespace file = pdw::io::schema::file;
   std::cout << "pdw simulate: " << pdw::to_string(r.outcome) << " after " << r.steps << " steps, "
-            << r.sim_time << " time units (" << r.reason << "); wrote " << (dir / "summary.json").string()
-            << ", trajectory.csv, events.csv\n";
+            << r.sim_time << " time units (" << r.reason << "); wrote " << (dir / file::summary_json).string()
+            << ", " << file::trajectory_csv << ", " << file::events_csv << "\n";
 }
 
 void add(CLI::App& app) {

@@ -4,10 +4,10 @@
 #include <memory>
 #include <sstream>
 
-#include "app/mpi_launch.hpp"
 #include "app/progress.hpp"
 #include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
+#include "mpi/walker/mpi_launch.hpp"
 
 namespace pdw::app {
 namespace {
@@ -26,7 +26,7 @@ std::string progress_line(const evolve::GenerationProgress& p) {
 
 evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out, bool resume) {
   evolve::RunOptions options;
-  options.evaluator = mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
+  options.evaluator = mpi::mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
   io::RunFolder folder(out);
   auto progress = std::make_shared<Progress>();
   options.resume = resume;

@@ -4,14 +4,14 @@
 #include <iostream>
 #include <optional>
 
-#include "app/assets.hpp"
 #include "app/command_registry.hpp"
-#include "app/interrupt.hpp"
-#include "app/mpi_launch.hpp"
 #include "core/version.hpp"
+#include "io/interrupt_cleanup.hpp"
+#include "io/shipped_assets.hpp"
+#include "mpi/walker/mpi_launch.hpp"
 
 int main(int argc, char** argv) {
-  std::optional<pdw::app::MpiLaunch> mpi;
+  std::optional<pdw::mpi::MpiLaunch> mpi;
   try {
     mpi.emplace(argc, argv);
   } catch (const std::exception& e) {
@@ -19,14 +19,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (mpi->serves()) return mpi->serve();  // a worker rank under mpirun: rank 0 runs the command
-  pdw::app::remove_registered_files_on_interrupt();
+  pdw::io::remove_registered_files_on_interrupt();
 
   CLI::App app{
       "pdw: evolve, simulate, render and analyse passive dynamic walkers\n"
       "(after Calderón, 'An Evolutionary Approach to Passive Dynamic Walking')"};
   app.require_subcommand(1);
-  app.footer(pdw::app::assets_note());
-  app.set_version_flag("--version", std::string("pdw ") + pdw::version + "\n" + pdw::app::assets_note());
+  app.footer(pdw::io::assets_note());
+  app.set_version_flag("--version", std::string("pdw ") + pdw::version + "\n" + pdw::io::assets_note());
   for (const auto& command : pdw::app::registered_commands()) command.add(app);
   try {
     app.parse(argc, argv);

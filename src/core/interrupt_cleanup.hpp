@@ -1,7 +1,7 @@
 #pragma once
 // Files a command must not leave behind when it is interrupted, such as a video's partial file.
 // Their writer keeps a CleanupOnInterrupt while the file exists; the pdw command's SIGINT/SIGTERM
-// handler (app/interrupt.cpp) removes every file still registered, then lets the signal end the
+// handler (io/interrupt_cleanup.cpp) removes every file still registered, then lets the signal end the
 // process.  Nothing can clean up after SIGKILL.  The registry is a fixed set of slots guarded by
 // atomics, so the handler can read it at any moment without locks or allocation.
 

@@ -17,6 +17,11 @@ inline constexpr char evolution_csv[] = "evolution.csv";    // pdw evolve
 inline constexpr char best_json[] = "best.json";            // pdw evolve
 inline constexpr char sweep_json[] = "sweep.json";          // pdw sweep
 inline constexpr char sweep_csv[] = "sweep.csv";            // pdw sweep
+inline constexpr char certificate_json[] = "certificate.json";  // pdw certify, pdw run
+inline constexpr char gait_mp4[] = "gait.mp4";              // pdw run (read by its report)
+inline constexpr char filmstrip_png[] = "filmstrip.png";    // pdw run (read by its report)
+inline constexpr char report_md[] = "report.md";            // pdw run
+inline constexpr char report_html[] = "report.html";        // pdw run
 }  // namespace file
 
 // gait.json (io/gait_files.hpp).

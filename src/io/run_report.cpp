@@ -6,6 +6,7 @@
 
 #include "analysis/verdict.hpp"
 #include "core/number_text.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::io {
 namespace fs = std::filesystem;
@@ -108,8 +109,8 @@ std::string report_markdown(const RunResults& r, const fs::path& dir) {
   md << "\n";
   // Only what the run made: a run without video has no gait.mp4, a walker that fell before its
   // second heel strike has no filmstrip.
-  if (fs::exists(dir / "gait.mp4")) md << "Video: [gait.mp4](gait.mp4)\n\n";
-  if (fs::exists(dir / "filmstrip.png")) md << "One step: ![filmstrip](filmstrip.png)\n\n";
+  if (fs::exists(dir / schema::file::gait_mp4)) md << "Video: [gait.mp4](gait.mp4)\n\n";
+  if (fs::exists(dir / schema::file::filmstrip_png)) md << "One step: ![filmstrip](filmstrip.png)\n\n";
   for (const char* f : figures)
     if (fs::exists(dir / "figures" / (std::string(f) + ".png"))) md << "![" << f << "](figures/" << f << ".png)\n";
   md << "\nFiles: `best.json` (the walker), `evolution.csv`, `gait.json`, `return_map.csv`, `summary.json`, "
@@ -130,8 +131,8 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
        "</style></head><body><h1>pdw run</h1><p><b>"
     << html_escape(s.verdict_line()) << "</b></p>";
   // Only what the run made (see report_markdown).
-  if (fs::exists(dir / "gait.mp4")) h << "<video src=\"gait.mp4\" controls loop></video>";
-  if (fs::exists(dir / "filmstrip.png"))
+  if (fs::exists(dir / schema::file::gait_mp4)) h << "<video src=\"gait.mp4\" controls loop></video>";
+  if (fs::exists(dir / schema::file::filmstrip_png))
     h << "<p><img src=\"filmstrip.png\" alt=\"one step of the walker, heel strike to heel strike\"></p>";
   h << "<table>";
   for (const auto& [k, v] : metric_rows(r)) h << "<tr><th>" << html_escape(k) << "</th><td>" << html_escape(v) << "</td></tr>";

@@ -1,5 +1,5 @@
 // `pdw render` interrupted by SIGTERM or SIGINT while it encodes leaves no `.NAME.partial-PID` file
-// and no half video, and still ends as killed by that signal (app/interrupt.hpp).
+// and no half video, and still ends as killed by that signal (io/interrupt_cleanup.hpp).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>

@@ -1,11 +1,11 @@
-#include "app/interrupt.hpp"
+#include "io/interrupt_cleanup.hpp"
 
 #include <csignal>
 #include <unistd.h>
 
 #include "core/interrupt_cleanup.hpp"
 
-namespace pdw::app {
+namespace pdw::io {
 namespace {
 
 void unlink_file(const char* path) { ::unlink(path); }
@@ -34,4 +34,4 @@ void remove_registered_files_on_interrupt() {
   }
 }
 
-}  // namespace pdw::app
+}  // namespace pdw::io

@@ -1,4 +1,4 @@
-#include "app/mpi_launch.hpp"
+#include "mpi/walker/mpi_launch.hpp"
 
 #include <algorithm>
 #include <csignal>
@@ -17,7 +17,7 @@
 #include "mpi/worker.hpp"
 #endif
 
-namespace pdw::app {
+namespace pdw::mpi {
 
 #if PDW_HAS_MPI
 
@@ -44,17 +44,17 @@ void note_checkpoint_on_termination(const std::filesystem::path& out, int ranks)
   std::signal(SIGTERM, note_termination);
 }
 
-mpi::MpiSession* session = nullptr;  // the process's MPI session, while MpiLaunch has one
+MpiSession* session = nullptr;  // the process's MPI session, while MpiLaunch has one
 
 }  // namespace
 
 struct MpiLaunch::Impl {
-  mpi::MpiSession session;
+  MpiSession session;
   Impl(int& argc, char**& argv) : session(argc, argv) {}
 };
 
 MpiLaunch::MpiLaunch(int& argc, char**& argv) {
-  if (!mpi::MpiSession::launched()) return;
+  if (!MpiSession::launched()) return;
   impl_ = new Impl(argc, argv);
   session = &impl_->session;
 }
@@ -62,7 +62,7 @@ MpiLaunch::MpiLaunch(int& argc, char**& argv) {
 MpiLaunch::~MpiLaunch() {
   if (!impl_) return;
   try {
-    if (impl_->session.rank() == mpi::master_rank) mpi::stop_workers(impl_->session);
+    if (impl_->session.rank() == master_rank) stop_workers(impl_->session);
   } catch (...) {
     // MPI is ending anyway; the runtime reports ranks that do not finish.
   }
@@ -70,10 +70,10 @@ MpiLaunch::~MpiLaunch() {
   delete impl_;
 }
 
-bool MpiLaunch::serves() const { return impl_ && impl_->session.rank() != mpi::master_rank; }
+bool MpiLaunch::serves() const { return impl_ && impl_->session.rank() != master_rank; }
 
 int MpiLaunch::serve() {
-  mpi::serve_evaluations(impl_->session, [](std::string_view bytes) -> std::unique_ptr<ga::Problem> {
+  serve_evaluations(impl_->session, [](std::string_view bytes) -> std::unique_ptr<ga::Problem> {
     return std::make_unique<evolve::WalkerProblem>(io::walker_problem_settings_from_bytes(bytes));
   });
   return 0;
@@ -86,7 +86,7 @@ evolve::EvaluatorFactory mpi_evaluators(std::size_t population, const std::files
     throw std::runtime_error("mpirun -n " + std::to_string(ranks) + ": more MPI ranks than the " + std::to_string(population) +
                              " individuals of a generation, so some ranks would never evaluate; run at most " +
                              std::to_string(population) + " ranks (or raise ga.population / --population)");
-  mpi::MpiEvaluator::Options options;
+  MpiEvaluator::Options options;
   if (const char* master = std::getenv("PDW_MPI_MASTER")) {
     const std::string m = master;
     if (m != "evaluates" && m != "dedicated")
@@ -95,14 +95,14 @@ evolve::EvaluatorFactory mpi_evaluators(std::size_t population, const std::files
   }
   note_checkpoint_on_termination(out, session->size());
   return [options](const evolve::WalkerProblem& problem, std::size_t) -> std::unique_ptr<ga::Evaluator> {
-    return std::make_unique<mpi::MpiEvaluator>(problem, io::walker_problem_bytes(problem.settings()), *session, options);
+    return std::make_unique<MpiEvaluator>(problem, io::walker_problem_bytes(problem.settings()), *session, options);
   };
 }
 
 #else  // built without MPI
 
 MpiLaunch::MpiLaunch(int&, char**&) {
-  if (mpi::launched_by_mpi_launcher())
+  if (launched_by_mpi_launcher())
     throw std::runtime_error("started by mpirun, but this pdw was built without MPI: every rank would run the whole "
                              "command on its own; install libopenmpi-dev and rebuild (docs/mpi.md)");
 }
@@ -113,4 +113,4 @@ evolve::EvaluatorFactory mpi_evaluators(std::size_t, const std::filesystem::path
 
 #endif
 
-}  // namespace pdw::app
+}  // namespace pdw::mpi

@@ -9,7 +9,7 @@
 
 #include "evolve/ga_phase.hpp"
 
-namespace pdw::app {
+namespace pdw::mpi {
 
 class MpiLaunch {
  public:
@@ -34,4 +34,4 @@ class MpiLaunch {
 // not under MPI.  Throws std::runtime_error for more ranks than `population` individuals.
 evolve::EvaluatorFactory mpi_evaluators(std::size_t population, const std::filesystem::path& out);
 
-}  // namespace pdw::app
+}  // namespace pdw::mpi

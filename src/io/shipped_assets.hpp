@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-namespace pdw::app {
+namespace pdw::io {
 
 // The folder holding configs/ and walkers/, or nothing when no folder above the binary has them.
 std::optional<std::filesystem::path> assets_dir();
@@ -16,4 +16,4 @@ std::optional<std::filesystem::path> assets_dir();
 // For --help and --version: "assets: /path", or where pdw looked.
 std::string assets_note();
 
-}  // namespace pdw::app
+}  // namespace pdw::io

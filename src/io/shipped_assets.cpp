@@ -1,8 +1,8 @@
-#include "app/assets.hpp"
+#include "io/shipped_assets.hpp"
 
 #include <system_error>
 
-namespace pdw::app {
+namespace pdw::io {
 namespace fs = std::filesystem;
 namespace {
 
@@ -35,4 +35,4 @@ std::string assets_note() {
   return "assets: not found (no share/pdw or source tree's assets/ above " + binary_dir().string() + ")";
 }
 
-}  // namespace pdw::app
+}  // namespace pdw::io
