@@ -1,50 +1,44 @@
 // `pdw crosscheck WALKER.json... [--dts 0.001,0.0005,0.00025] [--out DIR]`: the ODE walker against
 // the exact model of the same walker (evolve/crosscheck.hpp), the files by io/crosscheck_files.hpp.
-#include <iostream>
-#include <memory>
-
 #include "app/command_registry.hpp"
-#include "app/setting_flags.hpp"
+#include "app/flags.hpp"
+#include "app/terminal.hpp"
 #include "evolve/crosscheck.hpp"
 #include "io/crosscheck_files.hpp"
 #include "io/walker_file.hpp"
 
 namespace {
 
+using pdw::app::CommandFailed;
+
 struct Options {
   std::vector<std::string> walkers;
-  std::vector<double> dts = pdw::evolve::CrosscheckSettings{}.dts;
-  std::string out;
-  int steps = pdw::evolve::CrosscheckSettings{}.exact_steps;
-  double coulomb_friction = pdw::SimSettings{}.coulomb_friction;
   bool allow_out_of_range = false;
+  std::string out;
+  pdw::evolve::CrosscheckSettings settings = pdw::evolve::default_crosscheck_settings();
 };
 
 void run(const Options& o) {
-  pdw::evolve::CrosscheckSettings settings = pdw::evolve::default_crosscheck_settings();
-  settings.dts = o.dts;
-  settings.exact_steps = o.steps;
-  settings.sim.coulomb_friction = o.coulomb_friction;
   try {
-    pdw::evolve::validate(settings);
+    pdw::evolve::validate(o.settings);
   } catch (const std::invalid_argument& e) {
-    throw pdw::app::CommandFailed(std::string("pdw crosscheck: --dts: ") + e.what(), 2);
+    throw CommandFailed(std::string("pdw crosscheck: --dts: ") + e.what(), 2);
   }
   std::vector<pdw::io::WalkerFile> files;  // all read first: a bad file fails before any work
   for (const auto& path : o.walkers) files.push_back(pdw::io::load_walker_file(path, o.allow_out_of_range));
   std::vector<pdw::io::NamedCrosscheck> results;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    for (const auto& w : files[i].warnings) std::cerr << "pdw crosscheck: warning: " << w << "\n";
+    pdw::app::print_warnings("pdw crosscheck", files[i].warnings);
     std::cerr << "pdw crosscheck: " << o.walkers[i] << "\n";
     try {
-      results.push_back({o.walkers[i], pdw::evolve::crosscheck_walker(files[i].walker, settings)});
+      results.push_back({o.walkers[i], pdw::evolve::crosscheck_walker(files[i].walker, o.settings)});
     } catch (const std::invalid_argument& e) {
-      throw pdw::app::CommandFailed("pdw crosscheck: " + o.walkers[i] + ": " + e.what(), 2);
+      throw CommandFailed("pdw crosscheck: " + o.walkers[i] + ": " + e.what(), 2);
     }
   }
   std::cout << pdw::io::crosscheck_table(results);
   if (!o.out.empty()) {
-    pdw::io::write_crosscheck_files(o.out, results, settings);
+    pdw::io::write_crosscheck_files(o.out, results, o.settings);
     std::cerr << "pdw crosscheck: wrote " << o.out << "/crosscheck.json, " << o.out << "/crosscheck.csv\n";
   }
 }
@@ -54,15 +48,14 @@ void add(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "crosscheck", "The ODE walker against the exact model: first step, one stride and limit cycle at several dt, with the order");
   cmd->add_option("walkers", o->walkers, "Gene walker files (JSON)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--dts", o->dts, "The ODE walker's time steps, comma-separated (largest first for the orders)")
+  pdw::app::add_allow_out_of_range(*cmd, o->allow_out_of_range);
+  cmd->add_option("--dts", o->settings.dts, "The ODE walker's time steps, comma-separated (largest first for the orders)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Folder for crosscheck.json and crosscheck.csv (default: the table only)");
-  pdw::app::add_setting_flag(*cmd, "--steps", o->steps,
+  pdw::app::add_setting_flag(*cmd, "--steps", o->settings.exact_steps,
                              pdw::app::integer_setting(2, 10000000, "steps", "The exact model's free walk that finds its orbit"));
-  pdw::app::add_setting_flag(*cmd, "--coulomb-friction", o->coulomb_friction,
-                             pdw::app::field_setting("sim.coulomb_friction", "ODE walker: friction of the feet, 0 = unbounded, else Coulomb's mu"));
-  cmd->add_flag("--allow-out-of-range", o->allow_out_of_range, "Accept genes outside the paper's ranges");
+  pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::coulomb_friction_flag);
   cmd->callback([o] { run(*o); });
 }
 

@@ -3,7 +3,7 @@
 
 #include "app/command_registry.hpp"
 #include "app/evolve_into.hpp"
-#include "app/field_flags.hpp"
+#include "app/flags.hpp"
 #include "io/experiment_config_toml.hpp"
 #include "io/output_schema.hpp"
 #include "io/walker_file.hpp"

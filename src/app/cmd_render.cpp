@@ -3,12 +3,9 @@
 // frames and/or filmstrip (app/walker_video.hpp).  Everything that can fail is checked before the
 // simulation starts.
 #if defined(PDW_HAS_RENDER)
-#include <iostream>
-#include <memory>
-#include <string>
-
 #include "app/command_registry.hpp"
-#include "app/setting_flags.hpp"
+#include "app/flags.hpp"
+#include "app/terminal.hpp"
 #include "app/walker_video.hpp"
 #include "core/pixel_size.hpp"
 #include "io/walker_file.hpp"
@@ -18,10 +15,10 @@ namespace {
 using pdw::app::CommandFailed;
 
 struct Args {
-  std::string walker;
+  pdw::app::WalkerInput walker;
   std::string size = "1280x720";
   std::string camera = "follow";
-  bool no_shadow = false, no_overlay = false, allow_out_of_range = false;
+  bool no_shadow = false, no_overlay = false;
   pdw::app::VideoJob job;
 };
 
@@ -36,9 +33,9 @@ void run(Args a) {
   s.shadow = !a.no_shadow;
   s.overlay = !a.no_overlay;
   pdw::app::check_video_job(a.job);
-  const pdw::io::WalkerFile file = pdw::io::load_walker_file(a.walker, a.allow_out_of_range);
-  for (const auto& w : file.warnings) std::cerr << "warning: " << w << "\n";
-  a.job.walker_name = a.walker;
+  const pdw::io::WalkerFile file = pdw::io::load_walker_file(a.walker.file, a.walker.allow_out_of_range);
+  pdw::app::print_warnings("", file.warnings);
+  a.job.walker_name = a.walker.file;
   a.job.walker = file.walker;
   pdw::app::make_video(a.job);
 }
@@ -47,7 +44,7 @@ void add(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Simulate a walker and draw it: MP4 video, PNG frames, filmstrip of a step");
   auto a = std::make_shared<Args>();
   auto& job = a->job;
-  cmd->add_option("WALKER", a->walker, "Walker file (JSON)")->required()->check(CLI::ExistingFile);
+  pdw::app::add_walker_input(*cmd, a->walker, "WALKER", "Walker file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", job.mp4, "MP4 file to write (H.264, yuv420p, +faststart)");
   auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::seconds_setting("Simulated time to show"));
   auto* steps = pdw::app::add_setting_flag(*cmd, "--steps", job.steps, pdw::app::steps_setting("Simulate until this many heel strikes instead"));
@@ -66,7 +63,6 @@ void add(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--msaa", job.render.msaa_samples, "Anti-aliasing samples: 0, 2 or 4 (slower)")->capture_default_str();
   cmd->add_flag("--no-shadow", a->no_shadow, "Do not draw the drop shadow");
-  cmd->add_flag("--allow-out-of-range", a->allow_out_of_range, "Accept genes outside the paper's ranges (warns)");
   cmd->add_flag("--no-overlay", a->no_overlay, "Do not print time and step count on the frames");
   cmd->callback([a] {
     try {

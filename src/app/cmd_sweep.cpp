@@ -5,8 +5,6 @@
 //   pdw sweep --model simplest --slopes A:B:STEP [--out DIR]
 //   pdw sweep WALKER.json --slopes A:B:STEP [--model kneed|ode] [--out DIR]
 #include <cmath>
-#include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -14,7 +12,8 @@
 #include "analysis/simplest_walker.hpp"
 #include "analysis/sweep.hpp"
 #include "app/command_registry.hpp"
-#include "app/setting_flags.hpp"
+#include "app/flags.hpp"
+#include "app/terminal.hpp"
 #include "evolve/sweep_models.hpp"
 #include "io/gait_files.hpp"
 #include "io/mechanism_file.hpp"
@@ -29,18 +28,14 @@ namespace analysis = pdw::analysis;
 using pdw::app::CommandFailed;
 
 struct Options {
-  std::string walker_file;
-  std::string model;
-  std::string slopes;
-  std::string out;
+  pdw::app::WalkerInput walker;
+  std::string model, slopes, out;
   std::optional<double> start_slope;
-  std::optional<int> transient, kept;
-  int max_period = 8;
-  bool no_branches = false, no_brute_force = false, no_plot = false;
-  std::optional<double> tolerance, fd_step, newton_tolerance;
-  double dt = 0.001;
+  pdw::evolve::SweepOverrides overrides;  // the model's numerical defaults the flags replace
+  analysis::SweepSettings settings;       // its max_period, follow_branches, brute_force
+  pdw::SimSettings sim;
   int walk_steps = 100;
-  bool allow_out_of_range = false;
+  bool no_plot = false;
 };
 
 [[noreturn]] void bad(const std::string& what) { throw CommandFailed("pdw sweep: " + what, 2); }
@@ -93,40 +88,32 @@ Model simplest_model(const Options& o, const std::vector<double>& slopes) {
 
 Model ode_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
-  const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker_file, o.allow_out_of_range);
-  pdw::SimSettings sim;
-  sim.dt = o.dt;
-  Model m{pdw::evolve::ode_sweep_model(file.walker, sim, choose_start(o, slopes, file.walker.slope), slopes.front(),
-                                        o.walk_steps),
-          pdw::io::walker_gait_source(o.walker_file, file.walker, sim)};
+  const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker.file, o.walker.allow_out_of_range);
+  Model m{pdw::evolve::ode_sweep_model(file.walker, o.sim, choose_start(o, slopes, file.walker.slope), slopes.front(), o.walk_steps),
+          pdw::io::walker_gait_source(o.walker.file, file.walker, o.sim)};
   echo_start(o, "finite_differences", m);
   return m;
 }
 
 Model kneed_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
-  if (o.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
-  const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker_file, o.allow_out_of_range);
+  if (o.overrides.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
+  const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker.file, o.walker.allow_out_of_range);
   pdw::evolve::KneedWalker walker{file.mechanism, file.start, {}};
   walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
   Model m{pdw::evolve::kneed_sweep_model(walker, choose_start(o, slopes, file.mechanism.slope), slopes.front(),
                                           o.walk_steps),
-          pdw::io::kneed_gait_source(o.walker_file, file, walker.settings)};
+          pdw::io::kneed_gait_source(o.walker.file, file, walker.settings)};
   m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
   echo_start(o, "exact", m);
   return m;
-}
-
-void report(const analysis::SweepResult& r, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) std::cerr << "pdw sweep: warning: " << w << "\n";
-  std::cerr << pdw::io::sweep_report(r);
 }
 
 void plot(const std::string& out) {
   try {
     const pdw::plot::PlotResult p = pdw::plot::plot_directory(out);
     for (const auto& d : p.drawn) std::cerr << "pdw sweep: drew " << (p.figures_dir / d.name).string() << ".{png,svg,gp,dat}\n";
-    for (const auto& w : p.warnings) std::cerr << "pdw sweep: warning: " << w << "\n";
+    pdw::app::print_warnings("pdw sweep", p.warnings);
     for (const auto& f : p.failures) std::cerr << "pdw sweep: figure failed: " << f << "\n";
   } catch (const pdw::plot::GnuplotMissing& e) {
     std::cerr << "pdw sweep: no figures: " << e.what() << " (run `pdw plot " << out << "` later)\n";
@@ -140,23 +127,20 @@ void run(const Options& o) {
   } catch (const pdw::io::SlopeRangeError& e) {
     bad(std::string("--slopes ") + e.what());
   }
-  // The flags' Settings checked each range (app/setting_flags.hpp).  Period k shows in
+  // The flags' Settings checked each range (app/flags.hpp).  Period k shows in
   // max(tail_steps, 2k) k-step comparisons: fewer kept steps than period 1 needs would call every
   // gait "not settled".
   const int fewest = analysis::tail_comparisons(1, analysis::AnalysisSettings{}) + 1;
-  if (o.kept && *o.kept < fewest)
-    bad("--steps " + std::to_string(*o.kept) + ": too few to tell a period, expected >= " + std::to_string(fewest) +
+  if (o.overrides.kept && *o.overrides.kept < fewest)
+    bad("--steps " + std::to_string(*o.overrides.kept) + ": too few to tell a period, expected >= " + std::to_string(fewest) +
         " (period k needs max(" + std::to_string(fewest - 1) + ", 2k) + k)");
-  analysis::SweepSettings settings;
-  settings.max_period = o.max_period;
-  settings.follow_branches = !o.no_branches;
-  settings.brute_force = !o.no_brute_force;
+  analysis::SweepSettings settings = o.settings;
   // Continuation steps no longer in slope than the grid, so the branches are as fine as the diagram.
   const double span = range.slopes.back() - range.slopes.front();
   settings.continuation.max_slope_step = range.step > 0 ? range.step : std::max(span, 1e-4);
   Model m;
   try {
-    if (!o.walker_file.empty()) {
+    if (!o.walker.file.empty()) {
       if (o.model == "simplest") bad("give a WALKER.json or --model simplest, not both");
       m = o.model == "kneed" ? kneed_model(o, range.slopes) : ode_model(o, range.slopes);
     } else if (o.model == "simplest") {
@@ -169,7 +153,7 @@ void run(const Options& o) {
   } catch (const analysis::NoOrbitAtStart& e) {
     throw CommandFailed(std::string("pdw sweep: ") + e.what(), 1);
   }
-  pdw::evolve::configure_sweep(m.sweep, {o.newton_tolerance, o.fd_step, o.tolerance, o.transient, o.kept}, settings);
+  pdw::evolve::configure_sweep(m.sweep, o.overrides, settings);
   std::cerr << "pdw sweep: " << range.slopes.size() << " slopes " << range.slopes.front() << " .. "
             << range.slopes.back() << ", period-1 orbit from slope " << m.sweep.start.slope << "\n";
   analysis::SweepResult result;
@@ -178,7 +162,8 @@ void run(const Options& o) {
   } catch (const analysis::NoOrbitAtStart& e) {
     throw CommandFailed(std::string("pdw sweep: ") + e.what(), 1);
   }
-  report(result, m.sweep.warnings);
+  pdw::app::print_warnings("pdw sweep", m.sweep.warnings);
+  std::cerr << pdw::io::sweep_report(result);
   pdw::io::SweepContext context{m.source,
                                       {{"spec", range.spec},
                                        {"count", range.slopes.size()},
@@ -199,7 +184,7 @@ void run(const Options& o) {
 void add(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("sweep", "Bifurcation diagram in the slope: continued orbits, flips, folds, brute force");
-  cmd->add_option("walker", o->walker_file, "Walker file (JSON) to sweep");
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON) to sweep");
   cmd->add_option("--model", o->model,
                   "simplest: the simplest walking model; with a walker file: ode (the ODE walker, default) or kneed "
                   "(the exact planar model, exact Jacobians)")
@@ -209,24 +194,23 @@ void add(CLI::App& app) {
   using pdw::app::add_setting_flag, pdw::app::integer_setting, pdw::app::number_setting;
   add_setting_flag(*cmd, "--start-slope", o->start_slope,
                    number_setting(-1.5, 1.5, "rad", "Slope where the period-1 orbit is first solved for (default: the walker's own, 0.009 for simplest, else the first)"));
-  add_setting_flag(*cmd, "--transient", o->transient,
+  add_setting_flag(*cmd, "--transient", o->overrides.transient,
                    integer_setting(0, 10000000, "steps", "Brute force: steps dropped at each slope (default 250; ode 60, kneed 200)"));
-  add_setting_flag(*cmd, "--steps", o->kept,
+  add_setting_flag(*cmd, "--steps", o->overrides.kept,
                    integer_setting(1, 10000000, "steps", "Brute force: sections kept at each slope, >= 9 (default 48; ode 24)"));
-  add_setting_flag(*cmd, "--max-period", o->max_period, integer_setting(1, 64, "steps", "Follow period-doubled branches up to this period"));
-  add_setting_flag(*cmd, "--tolerance", o->tolerance,
+  add_setting_flag(*cmd, "--max-period", o->settings.max_period, integer_setting(1, 64, "steps", "Follow period-doubled branches up to this period"));
+  add_setting_flag(*cmd, "--tolerance", o->overrides.periodicity_tolerance,
                    number_setting(1e-15, 1, "section units", "Brute force: periodicity tolerance (default 1e-8; ode 1e-4)"));
-  add_setting_flag(*cmd, "--fd-step", o->fd_step,
+  add_setting_flag(*cmd, "--fd-step", o->overrides.fd_step,
                    number_setting(1e-12, 1, "section units", "Finite-difference step of the Jacobian (default 1e-6; ode 1e-3; kneed: none, exact)"));
-  add_setting_flag(*cmd, "--newton-tolerance", o->newton_tolerance,
+  add_setting_flag(*cmd, "--newton-tolerance", o->overrides.newton_tolerance,
                    number_setting(1e-15, 1, "section units", "Corrector convergence |P^k(x) - x| (default 1e-11; ode 1e-4, kneed 1e-10)"));
-  add_setting_flag(*cmd, "--dt", o->dt, pdw::app::field_setting("sim.dt", "Integration step of the ODE walker"));
+  pdw::app::add_sim_flags(*cmd, o->sim, pdw::app::dt_flag);
   add_setting_flag(*cmd, "--walk-steps", o->walk_steps,
                    integer_setting(1, 10000000, "steps", "Walker file: steps of the free walk whose last section starts Newton"));
-  cmd->add_flag("--no-branches", o->no_branches, "Skip the continuation (brute force only)");
-  cmd->add_flag("--no-brute-force", o->no_brute_force, "Skip the brute-force diagram (continuation only)");
+  cmd->add_flag_callback("--no-branches", [o] { o->settings.follow_branches = false; }, "Skip the continuation (brute force only)");
+  cmd->add_flag_callback("--no-brute-force", [o] { o->settings.brute_force = false; }, "Skip the brute-force diagram (continuation only)");
   cmd->add_flag("--no-plot", o->no_plot, "Write sweep.json and sweep.csv but no figures");
-  cmd->add_flag("--allow-out-of-range", o->allow_out_of_range, "Accept genes outside the paper's ranges");
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <sstream>
 
-#include "app/progress.hpp"
+#include "app/terminal.hpp"
 #include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
 #include "mpi/walker/mpi_launch.hpp"

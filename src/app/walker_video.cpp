@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "app/command_registry.hpp"
-#include "app/progress.hpp"
+#include "app/terminal.hpp"
 #include "render/video/frame_renderer.hpp"
 
 namespace pdw::app {

@@ -4,6 +4,15 @@
 
 namespace pdw::evolve {
 
+const char* to_string(CoordinatesBecause because) {
+  switch (because) {
+    case CoordinatesBecause::asked: return "asked for (--full-state)";
+    case CoordinatesBecause::knee_released: return "the heel strikes release the stance knee, which the section assumes resting";
+    case CoordinatesBecause::knee_rests: break;
+  }
+  return "the stance knee rests on its stop after every heel strike";
+}
+
 SimplestGaitWalk simplest_gait_walk(const analysis::SimplestWalker& model, analysis::SimplestGait gait,
                                     double perturbation, int steps) {
   SimplestGaitWalk w;

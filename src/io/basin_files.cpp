@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
+#include "io/atomic_file.hpp"
 #include "io/json_numbers.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::io {
 namespace {
@@ -76,6 +78,13 @@ std::string basin_summary(const evolve::Basin& b) {
     s << "; converged for theta " << significant_text(c.theta.lo, 4) << "-" << significant_text(c.theta.hi, 4) << ", push "
       << significant_text(c.push.lo, 4) << "-" << significant_text(c.push.hi, 4) << " (bounding box of the converged cells)";
   return s.str();
+}
+
+void write_basin_files(const std::filesystem::path& dir, const evolve::Basin& basin, const evolve::BasinSettings& settings,
+                       const nlohmann::json& source) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / schema::file::basin_csv, basin_csv(basin));
+  write_file_atomically(dir / schema::file::basin_json, basin_json(basin, settings, source).dump(2) + "\n");
 }
 
 }  // namespace pdw::io

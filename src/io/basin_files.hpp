@@ -13,6 +13,9 @@ namespace pdw::io {
 
 std::string basin_csv(const evolve::Basin& basin);
 nlohmann::json basin_json(const evolve::Basin& basin, const evolve::BasinSettings& settings, const nlohmann::json& source);
+// basin.csv and basin.json into `dir` (created), each written atomically.
+void write_basin_files(const std::filesystem::path& dir, const evolve::Basin& basin, const evolve::BasinSettings& settings,
+                       const nlohmann::json& source);
 // One paragraph for the terminal: counts and the converged ranges.
 std::string basin_summary(const evolve::Basin& basin);
 

@@ -1,6 +1,8 @@
 #include "io/certificate_json.hpp"
 
+#include "io/atomic_file.hpp"
 #include "io/json_numbers.hpp"
+#include "io/output_schema.hpp"
 
 namespace pdw::io {
 namespace {
@@ -50,6 +52,11 @@ nlohmann::json certificate_json(const evolve::Certificate& c) {
             {"fixed_point_tolerance", s.fixed_point_tolerance},
             {"dt_factor", s.dt_factor},
             {"fd_step_factor", s.fd_step_factor}}}};
+}
+
+void write_certificate(const std::filesystem::path& dir, const evolve::Certificate& certificate) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / schema::file::certificate_json, certificate_json(certificate).dump(2) + "\n");
 }
 
 }  // namespace pdw::io

@@ -10,6 +10,7 @@
 //     "settings": { "steps": 150, "multiplier_tolerance": 0.15, ... } }
 // Unknown numbers are null (io/json_numbers.hpp); no period is null.
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "evolve/certify.hpp"
@@ -18,6 +19,8 @@ namespace pdw::io {
 
 nlohmann::json certificate_json(const evolve::Certificate& certificate);
 
+// DIR/certificate.json (DIR created), written atomically.
+void write_certificate(const std::filesystem::path& dir, const evolve::Certificate& certificate);
 // The short form a walker's provenance keeps: certified, failed_check, period, max |λ| (ODE, exact).
 nlohmann::json certificate_summary_json(const evolve::Certificate& certificate);
 

@@ -7,6 +7,7 @@
 #include "io/analysis_settings_json.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_numbers.hpp"
+#include "io/output_schema.hpp"
 #include "io/sim_settings_json.hpp"
 
 namespace pdw::io {
@@ -168,8 +169,8 @@ std::string crosscheck_table(const std::vector<NamedCrosscheck>& walkers) {
 void write_crosscheck_files(const std::filesystem::path& dir, const std::vector<NamedCrosscheck>& walkers,
                             const evolve::CrosscheckSettings& settings) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "crosscheck.json", crosscheck_json(walkers, settings).dump(2) + "\n");
-  write_file_atomically(dir / "crosscheck.csv", crosscheck_csv(walkers));
+  write_file_atomically(dir / schema::file::crosscheck_json, crosscheck_json(walkers, settings).dump(2) + "\n");
+  write_file_atomically(dir / schema::file::crosscheck_csv, crosscheck_csv(walkers));
 }
 
 }  // namespace pdw::io

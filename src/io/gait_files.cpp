@@ -80,6 +80,17 @@ json walker_gait_source(const std::string& walker_file, const Walker& walker, co
   return {{"model", "ode_walker"}, {"walker_file", walker_file}, {"walker", walker_to_json(walker)}, {"settings", to_json(sim)}};
 }
 
+json simplest_gait_source(const analysis::SimplestWalker& model, const std::string& gait,
+                          const Eigen::VectorXd& period_one_gait, double perturbation) {
+  return {{"model", "simplest"},
+          {"slope", model.slope},
+          {"gait", gait},
+          {"period_one_gait", std::vector<double>(period_one_gait.data(), period_one_gait.data() + period_one_gait.size())},
+          {"start_perturbation", perturbation},
+          {"absolute_tolerance", model.absolute_tolerance},
+          {"relative_tolerance", model.relative_tolerance}};
+}
+
 json kneed_gait_source(const std::string& walker_file, const KneedWalkerFile& file, const kneed::Settings& k) {
   json j = {{"model", "kneed"},
             {"walker_file", walker_file},

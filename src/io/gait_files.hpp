@@ -14,6 +14,7 @@
 
 #include "analysis/gait_analysis.hpp"
 #include "analysis/settings.hpp"
+#include "analysis/simplest_walker.hpp"
 #include "io/mechanism_file.hpp"
 #include "kneed/stride.hpp"
 #include "model/walker.hpp"
@@ -24,6 +25,10 @@ namespace pdw::io {
 // gait.json's "source" for the ODE walker: the model, the walker file and walker, the simulation settings.
 nlohmann::json walker_gait_source(const std::string& walker_file, const Walker& walker, const SimSettings& sim);
 
+// The same for the simplest walking model started near its period-1 gait ("long" or "short") with
+// θ' scaled by 1 + perturbation.
+nlohmann::json simplest_gait_source(const analysis::SimplestWalker& model, const std::string& gait,
+                                    const Eigen::VectorXd& period_one_gait, double perturbation);
 // The same for the exact model: the model, the walker file, its mechanism, slope and gravity, the
 // exact model's settings, and the gene walker when the file has genes.
 nlohmann::json kneed_gait_source(const std::string& walker_file, const KneedWalkerFile& file,

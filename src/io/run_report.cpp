@@ -6,6 +6,7 @@
 
 #include "analysis/verdict.hpp"
 #include "core/number_text.hpp"
+#include "io/atomic_file.hpp"
 #include "io/output_schema.hpp"
 
 namespace pdw::io {
@@ -151,6 +152,11 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
   if (!svgs.empty()) h << "</div>";
   h << "</body></html>\n";
   return h.str();
+}
+
+void write_run_report(const RunResults& results, const fs::path& dir) {
+  write_file_atomically(dir / schema::file::report_md, report_markdown(results, dir));
+  write_file_atomically(dir / schema::file::report_html, report_html(results, dir));
 }
 
 }  // namespace pdw::io

@@ -40,5 +40,7 @@ struct RunResults {
 RunSummary summarise_run(const RunResults& results);
 std::string report_markdown(const RunResults& results, const std::filesystem::path& dir);
 std::string report_html(const RunResults& results, const std::filesystem::path& dir);
+// Both into `dir`: report.md and report.html, each written atomically.
+void write_run_report(const RunResults& results, const std::filesystem::path& dir);
 
 }  // namespace pdw::io

@@ -1,5 +1,7 @@
 #include "io/sim_outputs.hpp"
 
+#include <sstream>
+
 #include "io/atomic_file.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
@@ -74,6 +76,24 @@ nlohmann::json simulation_summary(const SimResult& r, const std::string& walker_
   summary["wall_time"] = wall;
   summary["sim_seconds_per_wall_second"] = wall > 0 ? r.sim_time / wall : 0.0;
   return summary;
+}
+
+nlohmann::json kneed_walker_echo(const KneedWalkerFile& file) {
+  if (file.genes) return walker_to_json(*file.genes);
+  return {{"mechanism", mechanism_to_json(file.mechanism)}, {"slope", file.mechanism.slope}, {"gravity", file.mechanism.gravity}};
+}
+
+nlohmann::json kneed_model_echo(const kneed::Settings& k) {
+  return {{"model", "kneed"},
+          {"absolute_tolerance", k.absolute_tolerance},
+          {"relative_tolerance", k.relative_tolerance},
+          {"ignore_mid_stance_scuff", k.ignore_mid_stance_scuff}};
+}
+
+std::string simulation_line(const SimResult& r) {
+  std::ostringstream s;
+  s << to_string(r.outcome) << " after " << r.steps << " steps, " << r.sim_time << " time units (" << r.reason << ")";
+  return s.str();
 }
 
 void write_simulation(const std::filesystem::path& dir, const SimResult& r, const nlohmann::json& summary) {

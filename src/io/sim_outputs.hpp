@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/mechanism_file.hpp"
+#include "kneed/stride.hpp"
 #include "model/walker.hpp"
 #include "sim/simulate.hpp"
 
@@ -23,6 +25,14 @@ std::string_view event_kind_name(GaitEventKind kind);
 // settings, and the wall time (the one field that differs between identical runs).
 nlohmann::json simulation_summary(const SimResult& result, const std::string& walker_file, const Walker& walker,
                                   const SimSettings& settings, double wall_seconds);
+
+// What summary.json says of an exact-model walker (pdw simulate --model kneed): its genes when the
+// file has them, else its mechanism, slope and gravity; and the exact model's settings.
+nlohmann::json kneed_walker_echo(const KneedWalkerFile& file);
+nlohmann::json kneed_model_echo(const kneed::Settings& settings);
+
+// One line for the terminal: "walking after 20 steps, 12.3 time units (reached the step limit)".
+std::string simulation_line(const SimResult& result);
 
 // Writes trajectory.csv, events.csv and summary.json into `dir` (created if needed), atomically.
 void write_simulation(const std::filesystem::path& dir, const SimResult& result, const nlohmann::json& summary);

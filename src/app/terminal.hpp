@@ -1,12 +1,20 @@
 #pragma once
-// Progress of long work: on a terminal one line rewritten in place; otherwise plain lines, one per
-// update, so logs stay readable.
+// What the commands print besides their results: warnings, and the progress of long work (on a
+// terminal one line rewritten in place; otherwise plain lines, one per update, so logs stay
+// readable).
 
 #include <cstdio>
+#include <iostream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace pdw::app {
+
+// "PREFIX: warning: W" on stderr for each warning (PREFIX empty: "warning: W").
+inline void print_warnings(const std::string& prefix, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << prefix << (prefix.empty() ? "" : ": ") << "warning: " << w << "\n";
+}
 
 class Progress {
  public:

@@ -1,4 +1,4 @@
-#include "app/setting_flags.hpp"
+#include "app/flags.hpp"
 
 #include <cstdint>
 #include <type_traits>
@@ -24,12 +24,16 @@ evolve::SettingValue as_setting_value(const T& v) {
   else return static_cast<std::int64_t>(v);
 }
 
+const evolve::ConfigField& config_field(const std::string& key) {
+  const evolve::ConfigField* field = evolve::find_config_field(key);
+  if (!field) throw std::logic_error("no config field '" + key + "'");
+  return *field;
+}
+
 }  // namespace
 
 evolve::Setting field_setting(const std::string& key, std::string doc) {
-  const evolve::ConfigField* field = evolve::find_config_field(key);
-  if (!field) throw std::logic_error("field_setting: no config field '" + key + "'");
-  evolve::Setting s = field->setting;
+  evolve::Setting s = config_field(key).setting;
   s.doc = std::move(doc);
   return s;
 }
@@ -67,8 +71,49 @@ CLI::Option* add_setting_flag(CLI::App& command, const std::string& flag, T& tar
 }
 
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, int&, const evolve::Setting&);
+template CLI::Option* add_setting_flag(CLI::App&, const std::string&, std::size_t&, const evolve::Setting&);
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, double&, const evolve::Setting&);
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, std::optional<int>&, const evolve::Setting&);
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, std::optional<double>&, const evolve::Setting&);
+
+void add_field_flag(CLI::App& command, const std::string& key, const std::shared_ptr<FieldFlags>& flags) {
+  const evolve::ConfigField& field = config_field(key);
+  const std::string flag = "--" + field.name();
+  command.add_option_function<std::string>(
+      flag, [flags, key, flag](const std::string& text) { flags->push_back({key, flag, text}); },
+      field.setting.doc + " (sets " + key + "; " + field.setting.expected() + ")");
+}
+
+void apply_field_flags(const FieldFlags& flags, evolve::ExperimentConfig& config) {
+  try {
+    for (const auto& f : flags) evolve::set_from_flag(config, f.key, f.flag, f.text);
+    evolve::validate(config);
+  } catch (const evolve::SettingError& e) {
+    throw CommandFailed(e.what(), 2);
+  }
+}
+
+void add_allow_out_of_range(CLI::App& command, bool& allow) {
+  command.add_flag("--allow-out-of-range", allow, "Accept genes outside the paper's ranges (with a warning)");
+}
+
+CLI::Option* add_walker_input(CLI::App& command, WalkerInput& input, const std::string& name, const std::string& doc) {
+  add_allow_out_of_range(command, input.allow_out_of_range);
+  return command.add_option(name, input.file, doc);
+}
+
+void add_sim_flags(CLI::App& command, SimSettings& sim, unsigned flags) {
+  if (flags & dt_flag) add_setting_flag(command, "--dt", sim.dt, field_setting("sim.dt", "Integration step of the ODE walker"));
+  if (flags & coulomb_friction_flag)
+    add_setting_flag(command, "--coulomb-friction", sim.coulomb_friction,
+                     field_setting("sim.coulomb_friction", "ODE walker: friction of the feet, 0 = unbounded, else Coulomb's mu"));
+  if (flags & no_impact_steps_flag)
+    command.add_flag_callback("--no-impact-steps", [&sim] { sim.impact_steps = sim.persistent_contacts = false; },
+                              "ODE walker: located impacts without their own impulse steps, contacts re-made by ODE each "
+                              "step (the earlier step loop, for comparison)");
+  if (flags & plain_stepping_flag)
+    command.add_flag_callback("--plain-stepping", [&sim] { sim.locate_impacts = false; },
+                              "ODE walker: do not locate impacts inside the time step (plain ODE stepping, for comparison)");
+}
 
 }  // namespace pdw::app

@@ -1,0 +1,72 @@
+#pragma once
+// The flags of pdw's commands, each written once.  A flag's text is checked by a Setting
+// (evolve/config_field.hpp) while the command line is parsed, before the command does anything,
+// and a bad value names the flag, the text and what was expected:
+//     --seconds = nan: expected a number in [0, 10000000] (time units)
+//     --population = 0: expected a whole number in [2, 100000]
+// A flag that means a config field takes that field's Setting (field_setting, add_field_flag), so
+// the flag and the config key accept the same values.  The flags several commands share are added
+// by one call each: a walker file with --allow-out-of-range, and the ODE walker's settings.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evolve/config_field.hpp"
+#include "evolve/experiment_config.hpp"
+#include "sim/simulate.hpp"
+
+namespace pdw::app {
+
+// Config field `key`'s Setting, with `doc` as the flag's help.
+evolve::Setting field_setting(const std::string& key, std::string doc);
+// A flag's own Setting: a finite number in [lo, hi], or a whole number in [lo, hi].
+evolve::Setting number_setting(double lo, double hi, std::string unit, std::string doc);
+evolve::Setting integer_setting(std::int64_t lo, std::int64_t hi, std::string unit, std::string doc);
+// Heel strikes to simulate, a whole number in [1, 10000000]; simulated time to show, a number in
+// [0.001, 1000000] time units.
+evolve::Setting steps_setting(std::string doc);
+evolve::Setting seconds_setting(std::string doc);
+
+// Adds `flag` setting `target` (an integer or floating type, or an optional of one) to the value
+// `setting` accepts; a bad value throws CommandFailed (exit code 2).  The help shows the setting's
+// doc, what it expects and, for a plain target, its current value as the default.
+template <class T>
+CLI::Option* add_setting_flag(CLI::App& command, const std::string& flag, T& target, const evolve::Setting& setting);
+
+// Flags that set a config field of an experiment (pdw evolve's --seed sets ga.seed): what the user
+// typed, applied to the config the command reads.
+struct FieldFlag {
+  std::string key;   // "ga.population"
+  std::string flag;  // "--population"
+  std::string text;  // as typed
+};
+using FieldFlags = std::vector<FieldFlag>;
+// Adds --NAME (NAME: the field's name after its section) for config field `key`.
+void add_field_flag(CLI::App& command, const std::string& key, const std::shared_ptr<FieldFlags>& flags);
+// Sets every flag's field in `config`, then validates the whole config; throws CommandFailed
+// (exit code 2) naming the flag, its text and what was expected.
+void apply_field_flags(const FieldFlags& flags, evolve::ExperimentConfig& config);
+
+// A walker file and whether genes outside the paper's ranges are accepted (--allow-out-of-range).
+struct WalkerInput {
+  std::string file;
+  bool allow_out_of_range = false;
+};
+// Adds the positional `name` (its help `doc`) and --allow-out-of-range; returns the positional.
+void add_allow_out_of_range(CLI::App& command, bool& allow);
+CLI::Option* add_walker_input(CLI::App& command, WalkerInput& input, const std::string& name, const std::string& doc);
+
+// The ODE walker's settings a command lets the user change.
+enum SimFlag : unsigned {
+  dt_flag = 1,                // --dt: sim.dt
+  coulomb_friction_flag = 2,  // --coulomb-friction: sim.coulomb_friction
+  no_impact_steps_flag = 4,   // --no-impact-steps: the earlier step loop
+  plain_stepping_flag = 8,    // --plain-stepping: impacts not located inside the step
+};
+void add_sim_flags(CLI::App& command, SimSettings& sim, unsigned flags);
+
+}  // namespace pdw::app
