@@ -1,5 +1,6 @@
 #include "render/plot/plot_directory.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -77,6 +78,19 @@ PlotResult plot_directory(const fs::path& dir, const PlotOptions& options) {
     report.drawn.push_back(std::move(drawn));
   }
   return report;
+}
+
+std::string PlotResult::listing() const {
+  std::ostringstream s;
+  for (const auto& d : drawn) {
+    s << "  " << d.name;
+    for (const auto& image : d.images) s << "  " << image.filename().string();
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "%.0f ms", d.seconds * 1e3);
+    s << "  " << d.script.filename().string() << "  (" << ms << ")\n";
+  }
+  for (const auto& why : skipped) s << "skipped: " << why << "\n";
+  return s.str();
 }
 
 }  // namespace pdw::plot

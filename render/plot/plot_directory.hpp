@@ -32,6 +32,9 @@ struct PlotResult {
   std::vector<std::string> failures;  // figures gnuplot failed on (the others are still drawn)
   // Every file written: per figure its .dat, .gp and images, in drawing order.
   std::vector<std::filesystem::path> written_files() const;
+  // For the terminal: a line per figure drawn ("  NAME  NAME.png  NAME.svg  NAME.gp  (12 ms)"),
+  // then one per figure skipped ("skipped: WHY").
+  std::string listing() const;
 };
 
 // The input files plot_directory looks for, in this order.

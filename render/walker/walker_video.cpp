@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -133,6 +134,35 @@ void write_video_filmstrip(const VideoJob& job, const VideoClips& clips) {
   } catch (const std::invalid_argument& e) {
     throw NoCompleteStep(std::string("--filmstrip: ") + e.what());
   }
+}
+
+void make_video(const VideoJob& job, const std::function<FrameProgress(const std::string& what)>& progress,
+                std::ostream& out, std::ostream& err) {
+  const RenderSettings& s = job.render;
+  const auto t0 = std::chrono::steady_clock::now();
+  VideoClips clips = simulate_video(job);
+  const SimResult& result = clips.result;
+  err << "simulated " << result.sim_time << " time units: " << to_string(result.outcome) << ", " << result.steps << " steps"
+      << (result.reason.empty() ? "" : " (" + result.reason + ")") << "\n";
+  if (!job.filmstrip.empty()) prepare_filmstrip(job, clips);
+  if (!renderer_draws()) err << "warning: this pdw was built without OSMesa; frames are blank\n";
+  const auto frames = clips.clip.frames.size();
+  if (!job.mp4.empty()) {
+    write_video_mp4(job, clips, progress("render " + job.mp4));
+    out << "wrote " << job.mp4 << ": " << frames << " frames, " << s.width << "x" << s.height << " at " << s.fps << " fps ("
+        << frames / s.fps << " time units), H.264 " << s.preset << " crf " << s.crf << "\n";
+  }
+  if (!job.frames_dir.empty()) {
+    write_video_frames(job, clips, progress("frames " + job.frames_dir));
+    out << "wrote " << frames << " PNG frames to " << job.frames_dir << "\n";
+  }
+  if (!job.filmstrip.empty()) {
+    write_video_filmstrip(job, clips);
+    out << "wrote " << job.filmstrip << ": " << job.tiles << " frames of the last complete step"
+        << (clips.strip_clip.frames.empty() ? "" : " of a run continued past the video to 3 heel strikes") << "\n";
+  }
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out << "took " << std::round(took * 100) / 100 << " s\n";
 }
 
 }  // namespace pdw::render

@@ -5,6 +5,7 @@
 // command line checks the job, then simulates, then writes each output, and says what it did.
 
 #include <functional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -61,5 +62,12 @@ using FrameProgress = std::function<void(long done, long total)>;
 void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
 void write_video_frames(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
 void write_video_filmstrip(const VideoJob& job, const VideoClips& clips);  // NoCompleteStep as above
+
+// The whole job after check_video_job: simulates, prepares the filmstrip, writes each output asked
+// for with `progress(what)` following its frames.  Says on `out` what it wrote and how long it
+// took, and on `err` what was simulated and that frames are blank without OSMesa.  Throws
+// NoCompleteStep as prepare_filmstrip.
+void make_video(const VideoJob& job, const std::function<FrameProgress(const std::string& what)>& progress,
+                std::ostream& out, std::ostream& err);
 
 }  // namespace pdw::render
