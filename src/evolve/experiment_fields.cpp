@@ -124,7 +124,7 @@ std::vector<ConfigField> make_config_fields() {
   f.push_back(boolean<C>("sim.persistent_contacts", [](auto& c) -> auto& { return c.problem.sim.persistent_contacts; },
                          true, "resting feet and knees keep their contact and stop every step (docs/model.md)"));
   f.push_back(number<C>("sim.coulomb_friction", [](auto& c) -> auto& { return c.problem.sim.coulomb_friction; }, 0.0, 1e9,
-                        0.0, "", "feet on the ground: 0 = unbounded friction, else Coulomb's coefficient mu (docs/model.md)"));
+                        1000.0, "", "feet on the ground: Coulomb's coefficient mu, 0 = unbounded friction (docs/model.md)"));
   f.push_back(number<C>("sim.fall_fraction", [](auto& c) -> auto& { return c.problem.sim.fall_fraction; }, 0.0, 1.0, 0.7, "",
                         "fell: hip below this fraction of its start height"));
   f.push_back(number<C>("sim.hip_rise_limit", [](auto& c) -> auto& { return c.problem.sim.hip_rise_limit; }, 1.0, 100.0, 1.5,

@@ -26,11 +26,13 @@ struct SimSettings {
   // ODE re-deciding from the sign of a rounding-sized gap each step (contact chatter).  This and
   // impact_steps take effect only with locate_impacts.
   bool persistent_contacts = true;
-  // Friction of the ground on the feet.  0: unbounded (ODE's mu = dInfinity), so a contact can
-  // hold a foot sideways while pressing on it with no force at all (at heel strike it holds the
-  // trailing foot that the impulse would lift).  > 0: Coulomb friction with this coefficient,
+  // Friction of the ground on the feet.  > 0: Coulomb friction with this coefficient,
   // |tangential| <= mu * normal (ODE's friction pyramid, dContactApprox1): an unloaded foot is free.
-  double coulomb_friction = 0.0;
+  // 1000 is high enough that no loaded foot slips, and with it the walker converges to the exact
+  // model at first order in dt (docs/model.md, "Why Coulomb friction").  0: unbounded (ODE's
+  // mu = dInfinity), so a contact can hold a foot sideways while pressing on it with no force at
+  // all (at heel strike it holds the trailing foot that the impulse would lift).
+  double coulomb_friction = 1000.0;
   double fall_fraction = 0.7;    // fell when the hip drops below this fraction of its start height
   double hip_rise_limit = 1.5;   // blew up when the hip rises above this multiple of its start height
   double stall_time = 15.0;      // stalled when no heel strike happens for this long

@@ -60,16 +60,17 @@ TEST(Certify, EveryShippedGeneWalkerRecordsItsVerdict) {
 }
 
 TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
-  // slope0.1-rest wanders by ~1.6e-5 in ODE (docs/analysis.md): no period, no orbit.
-  const Certificate c = certify_walker(shipped("slope0.1-rest"));
+  // evolved-rest-slope0.14's step periods wander (spread ~2e-2 at the best k, docs/certify.md): no
+  // period, no orbit; the exact model's walk scuffs and falls, so it has no period either.
+  const Certificate c = certify_walker(shipped("evolved-rest-slope0.14"));
   EXPECT_FALSE(c.certified);
   ASSERT_NE(c.first_failure(), nullptr);
   EXPECT_EQ(c.first_failure()->name, "periodic");
   EXPECT_EQ(c.period, 0);
   EXPECT_FALSE(check(c, "orbit").passed);
   EXPECT_FALSE(check(c, "stable").passed);
-  EXPECT_FALSE(check(c, "exact_period").passed);  // nothing to compare the exact model's period 1 with
-  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_FALSE(check(c, "exact_period").passed);
+  EXPECT_EQ(c.exact_period, 0);
   EXPECT_NE(c.verdict_line().find("not certified: periodic: "), std::string::npos) << c.verdict_line();
 }
 

@@ -237,10 +237,10 @@ TEST(EvolutionRun, WithCertifyRequiredTheWinnerCarriesItsCertificate) {
 }
 
 TEST(EvolutionRun, ARobustWinnerThatIsNotCertifiedDoesNotCount) {
-  // slope0.1-rest walks at its slope, robust at 2 steps, but its ODE walk never settles.
+  // evolved-rest-slope0.14 walks at its slope, robust at 2 steps, but its ODE walk never settles.
   auto config = pdw_test::seeded_config();
-  config.problem.slope = 0.1;
-  config.start_from = {pdw_test::shipped_walker("slope0.1-rest.json")};
+  config.problem.slope = 0.14;
+  config.start_from = {pdw_test::shipped_walker("evolved-rest-slope0.14.json")};
   config.problem.evolve_push = false;
   config.ga.population = 2;
   config.ga.generations = 0;

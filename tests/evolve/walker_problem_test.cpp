@@ -111,6 +111,9 @@ TEST(WalkerProblem, SlopeOffsetsAverageTheFitnessAndReportTheFewestSteps) {
 
 TEST(WalkerProblem, ABlowUpIsAFailure) {
   WalkerProblemSettings s = slope005_problem(0.5, 10.0);  // absurd dt: the joints pull apart; an explosion must not score
+  // With unbounded friction the feet cannot slip, so the step's error goes into the joints; with
+  // Coulomb friction (the default) the feet slide and the walker merely falls.
+  s.sim.coulomb_friction = 0;
   const WalkerProblem p(s);
   const std::vector<double> genes = slope005_genome();
   const ga::Evaluation e = p.evaluate(genes, {0, 0});

@@ -25,7 +25,7 @@ struct ContactSettings {
   double cfm = 1e-10;
   double knee_stop_erp = 0.0;   // the knee stop stops velocity, it does not push back position error
   double knee_stop_cfm = 0.0;
-  double coulomb_friction = 0.0;  // 0: unbounded friction; > 0: Coulomb's coefficient (SimSettings)
+  double coulomb_friction = 1000.0;  // > 0: Coulomb's coefficient; 0: unbounded friction (SimSettings)
 };
 
 class WalkerBodies {
