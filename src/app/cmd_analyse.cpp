@@ -4,8 +4,6 @@
 //   pdw analyse --model simplest --slope G [--steps N] [--out DIR] [--assert-periodic]
 //   pdw analyse WALKER.json [--steps N] [--out DIR] [--assert-periodic]   (the ODE walker)
 //   pdw analyse WALKER.json --model kneed [...]   (the exact model, exact Jacobian)
-#include <optional>
-
 #include "analysis/verdict.hpp"
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
@@ -26,7 +24,7 @@ struct Options {
   std::string model, gait = "long", out;
   double slope = 0.009, perturbation = 1e-3;
   int steps = 80;
-  std::optional<double> tolerance, fd_step, newton_tolerance;
+  evolve::AnalysisOverrides overrides;
   pdw::SimSettings sim;
   bool assert_periodic = false, roughness = false, full_state = false;
 };
@@ -61,8 +59,7 @@ Walk walker_walk(const Options& o) {
 Walk kneed_walk(const Options& o) {
   const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker.file, o.walker.allow_out_of_range);
   pdw::app::print_warnings("pdw analyse", file.warnings);
-  evolve::KneedWalker walker{file.mechanism, file.start, {}};
-  walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
+  const evolve::KneedWalker walker = pdw::io::kneed_walker(file);
   return {evolve::kneed_gait_walk(walker, o.steps), pdw::io::kneed_gait_source(o.walker.file, file, walker.settings)};
 }
 
@@ -79,10 +76,8 @@ void run(const Options& o) {
   // The ODE walker's defaults are looser than the reference model's (evolve/walker_analysis.hpp); the
   // exact model's strides are as clean as the reference model's and take its defaults.
   const bool ode = !o.walker.file.empty() && o.model != "kneed";
-  analysis::AnalysisSettings settings = ode ? evolve::walker_analysis_settings() : analysis::AnalysisSettings{};
-  if (o.tolerance) settings.periodicity_tolerance = settings.transient_tolerance = *o.tolerance;
-  if (o.fd_step) settings.finite_difference_step = *o.fd_step;
-  if (o.newton_tolerance) settings.newton_tolerance = *o.newton_tolerance;
+  analysis::AnalysisSettings settings =
+      evolve::with_overrides(ode ? evolve::walker_analysis_settings() : analysis::AnalysisSettings{}, o.overrides);
   settings.probe_roughness = o.roughness;
   const analysis::GaitAnalysis report =
       analysis::analyse_gait(walk.walk.series, &walk.walk.map, settings, walk.walk.exact ? &*walk.walk.exact : nullptr);
@@ -114,11 +109,11 @@ void add(CLI::App& app) {
   add_setting_flag(*cmd, "--steps", o->steps, integer_setting(1, 10000000, "steps", "Steps to simulate"));
   cmd->add_option("--gait", o->gait, "Period-1 gait to start near (simplest model)")->check(CLI::IsMember({"long", "short"}))->capture_default_str();
   add_setting_flag(*cmd, "--perturb", o->perturbation, number_setting(-1, 1, "", "Relative perturbation of the start's theta' (simplest model)"));
-  add_setting_flag(*cmd, "--fd-step", o->fd_step,
+  add_setting_flag(*cmd, "--fd-step", o->overrides.fd_step,
                    number_setting(1e-12, 1, "section units", "Finite-difference step of the Jacobian (default 1e-6; 1e-5 for a walker file in ODE)"));
-  add_setting_flag(*cmd, "--newton-tolerance", o->newton_tolerance,
+  add_setting_flag(*cmd, "--newton-tolerance", o->overrides.newton_tolerance,
                    number_setting(1e-15, 1, "section units", "Newton convergence |P(x) - x| (default 1e-11; 1e-9 for a walker file in ODE)"));
-  add_setting_flag(*cmd, "--tolerance", o->tolerance, number_setting(1e-15, 1, "section units", "Periodicity and transient tolerance (default 1e-6)"));
+  add_setting_flag(*cmd, "--tolerance", o->overrides.tolerance, number_setting(1e-15, 1, "section units", "Periodicity and transient tolerance (default 1e-6)"));
   cmd->add_option("--out", o->out, "Folder for gait.json and return_map.csv (default: gait.json to stdout)");
   pdw::app::add_sim_flags(*cmd, o->sim, pdw::app::dt_flag | pdw::app::coulomb_friction_flag | pdw::app::no_impact_steps_flag);
   cmd->add_flag("--assert-periodic", o->assert_periodic, "Exit 1 unless the gait is periodic and stable");

@@ -20,6 +20,7 @@
 #include "io/shipped_assets.hpp"
 #include "io/sim_outputs.hpp"
 #include "render/plot/plot_directory.hpp"
+#include "render/walker/walker_video.hpp"  // VideoJob, a plain value also without video
 
 namespace {
 
@@ -41,7 +42,7 @@ struct Job {
   Options o;
   pdw::evolve::ExperimentConfig config;
   fs::path dir;
-  pdw::render::RenderSettings video;
+  pdw::render::VideoJob video;  // gait.mp4, at the asked size and length
 };
 
 // The config to run: --config, else the shipped quick.toml beside this pdw.
@@ -56,17 +57,16 @@ Job prepare(const Options& o) {
   Job job{o, {}, o.out, {}};
   const auto size = pdw::parse_pixel_size(o.size);
   if (!size) throw CommandFailed("--size = " + o.size + ": expected WIDTHxHEIGHT, e.g. 960x540", 2);
-  job.video.width = size->width;
-  job.video.height = size->height;
+  job.video.render.width = size->width;
+  job.video.render.height = size->height;
+  job.video.seconds = o.video_seconds;
+  job.video.mp4 = (job.dir / file::gait_mp4).string();
   job.config = pdw::io::load_experiment_config(config_file(o));
   fs::create_directories(job.dir);
   if (o.no_video) return job;
 #if defined(PDW_HAS_RENDER)
-  pdw::app::VideoJob video;
-  video.render = job.video;
-  video.mp4 = (job.dir / file::gait_mp4).string();
   try {
-    pdw::app::check_video_job(video);
+    pdw::app::check_video_job(job.video);
   } catch (const CommandFailed& e) {
     throw CommandFailed(std::string("--size ") + o.size + ": " + e.what(), 2);
   }
@@ -119,12 +119,9 @@ void run(const Options& o) {
     // A filmstrip shows one complete step: only a walker that took one can have it.
     const bool stepped = results.walk.steps >= 2;
     stage(4, stepped ? "render gait.mp4 and filmstrip.png" : "render gait.mp4 (no filmstrip: fewer than 2 steps)");
-    pdw::app::VideoJob video;
+    pdw::render::VideoJob video = job.video;
     video.walker_name = best;
     video.walker = evolved.walker;
-    video.render = job.video;
-    video.seconds = o.video_seconds;
-    video.mp4 = (job.dir / file::gait_mp4).string();
     if (stepped) video.filmstrip = (job.dir / file::filmstrip_png).string();
     pdw::app::make_video(video);
   }

@@ -29,8 +29,7 @@ Simulated simulate(const Options& o, const pdw::SimSettings& s) {
   if (o.model == "kneed") {
     const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker.file, o.walker.allow_out_of_range);
     pdw::app::print_warnings("pdw simulate", file.warnings);
-    pdw::evolve::KneedWalker walker{file.mechanism, file.start, {}};
-    walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
+    const pdw::evolve::KneedWalker walker = pdw::io::kneed_walker(file);
     return {pdw::evolve::simulate_kneed(walker, s), pdw::io::kneed_walker_echo(file), pdw::io::kneed_model_echo(walker.settings)};
   }
   const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker.file, o.walker.allow_out_of_range);

@@ -64,34 +64,21 @@ void check_walker_slopes(const Options& o, const std::vector<double>& slopes) {
     if (!(g > -1.5 && g < 1.5)) bad("--slopes '" + o.slopes + "': slope " + str(g) + " out of range, expected |slope| < 1.5 rad");
 }
 
-// What sweep.json echoes of a walker's start besides the model's own source.
-void echo_start(const Options& o, const char* jacobian, Model& m) {
-  m.source["start_slope"] = m.sweep.start.slope;
-  m.source["walk_steps"] = o.walk_steps;
-  m.source["jacobian"] = jacobian;
-}
-
 Model simplest_model(const Options& o, const std::vector<double>& slopes) {
   for (double g : slopes)
     if (!(g > 0.0 && g < 0.1)) bad("--slopes '" + o.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
   const double own = std::clamp(pdw::evolve::simplest_own_slope, slopes.front(), slopes.back());
   Model m{pdw::evolve::simplest_sweep_model(choose_start(o, slopes, own), slopes.front()), {}};
-  const analysis::SimplestWalker walker;
-  m.source = {{"model", "simplest"},
-              {"start_slope", m.sweep.start.slope},
-              {"gait", "long"},
-              {"absolute_tolerance", walker.absolute_tolerance},
-              {"relative_tolerance", walker.relative_tolerance},
-              {"jacobian", "finite_differences"}};
+  m.source = pdw::io::simplest_sweep_source(m.sweep.start.slope);
   return m;
 }
 
 Model ode_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
   const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker.file, o.walker.allow_out_of_range);
-  Model m{pdw::evolve::ode_sweep_model(file.walker, o.sim, choose_start(o, slopes, file.walker.slope), slopes.front(), o.walk_steps),
-          pdw::io::walker_gait_source(o.walker.file, file.walker, o.sim)};
-  echo_start(o, "finite_differences", m);
+  Model m{pdw::evolve::ode_sweep_model(file.walker, o.sim, choose_start(o, slopes, file.walker.slope), slopes.front(), o.walk_steps), {}};
+  m.source = pdw::io::walker_sweep_source(pdw::io::walker_gait_source(o.walker.file, file.walker, o.sim), m.sweep.start.slope,
+                                          o.walk_steps, "finite_differences");
   return m;
 }
 
@@ -99,13 +86,11 @@ Model kneed_model(const Options& o, const std::vector<double>& slopes) {
   check_walker_slopes(o, slopes);
   if (o.overrides.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
   const pdw::io::KneedWalkerFile file = pdw::io::load_kneed_walker_file(o.walker.file, o.walker.allow_out_of_range);
-  pdw::evolve::KneedWalker walker{file.mechanism, file.start, {}};
-  walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
-  Model m{pdw::evolve::kneed_sweep_model(walker, choose_start(o, slopes, file.mechanism.slope), slopes.front(),
-                                          o.walk_steps),
-          pdw::io::kneed_gait_source(o.walker.file, file, walker.settings)};
+  const pdw::evolve::KneedWalker walker = pdw::io::kneed_walker(file);
+  Model m{pdw::evolve::kneed_sweep_model(walker, choose_start(o, slopes, file.mechanism.slope), slopes.front(), o.walk_steps), {}};
   m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
-  echo_start(o, "exact", m);
+  m.source = pdw::io::walker_sweep_source(pdw::io::kneed_gait_source(o.walker.file, file, walker.settings), m.sweep.start.slope,
+                                          o.walk_steps, "exact");
   return m;
 }
 

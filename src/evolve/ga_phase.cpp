@@ -1,8 +1,11 @@
 #include "evolve/ga_phase.hpp"
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
+#include "evolve/walker_metrics.hpp"
 #include "evolve/walker_problem.hpp"
 #include "ga/algorithm.hpp"
 #include "ga/thread_evaluator.hpp"
@@ -55,6 +58,15 @@ ga::GaState run_phase(const ga::Problem& problem, const ga::GaSettings& settings
   }
   if (options.on_phase_end) options.on_phase_end(phase);
   return state;
+}
+
+std::string GenerationProgress::line() const {
+  const auto& h = state.history.back();
+  std::ostringstream s;
+  s << std::setprecision(4) << (phase.empty() ? "" : phase + " ") << "gen " << state.generation << "/" << generations
+    << "  stage " << h.stage_name << "  best " << h.best << "  mean " << h.mean << "  best steps " << best_steps(state)
+    << "  " << std::setprecision(3) << evaluations_per_second << " evals/s  ETA " << static_cast<int>(eta_seconds) << " s";
+  return s.str();
 }
 
 }  // namespace pdw::evolve

@@ -29,6 +29,9 @@ struct GenerationProgress {
   std::size_t generations;        // the phase's last generation
   double evaluations_per_second;  // since the phase started (or resumed)
   double eta_seconds;             // to its last generation at that pace
+  // For a progress display: "gen 3/60  stage walk  best 96.29  mean 2.106  best steps 100  55.1
+  // evals/s  ETA 64 s", the phase's name first when it has one.
+  std::string line() const;
 };
 
 struct RunOptions {

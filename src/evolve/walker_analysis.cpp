@@ -18,4 +18,11 @@ analysis::GaitAnalysis analyse_walker(const Walker& walker, const SimSettings& s
   return analysis::analyse_gait(walker_gait_series(walker, sim, steps), &map, settings);
 }
 
+analysis::AnalysisSettings with_overrides(analysis::AnalysisSettings s, const AnalysisOverrides& o) {
+  if (o.tolerance) s.periodicity_tolerance = s.transient_tolerance = *o.tolerance;
+  if (o.fd_step) s.finite_difference_step = *o.fd_step;
+  if (o.newton_tolerance) s.newton_tolerance = *o.newton_tolerance;
+  return s;
+}
+
 }  // namespace pdw::evolve

@@ -115,4 +115,10 @@ json mechanism_to_json(const kneed::Mechanism& m) {
           {"knees", m.knees_locked ? "locked" : m.stance_knee_latch ? "stance_latch" : "free"}};
 }
 
+evolve::KneedWalker kneed_walker(const KneedWalkerFile& file) {
+  evolve::KneedWalker walker{file.mechanism, file.start, {}};
+  walker.settings.ignore_mid_stance_scuff = file.ignore_mid_stance_scuff;
+  return walker;
+}
+
 }  // namespace pdw::io

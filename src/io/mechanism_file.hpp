@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "evolve/kneed_walk.hpp"
 #include "io/walker_file.hpp"
 #include "kneed/mechanism.hpp"
 #include "kneed/walk.hpp"
@@ -46,6 +47,9 @@ struct KneedWalkerFile {
 
 KneedWalkerFile parse_kneed_walker(const std::string& text, const std::string& source, bool allow_out_of_range = false);
 KneedWalkerFile load_kneed_walker_file(const std::filesystem::path& path, bool allow_out_of_range = false);
+
+// The exact model's walker the file describes, with its settings (ignore_mid_stance_scuff).
+evolve::KneedWalker kneed_walker(const KneedWalkerFile& file);
 
 // The "mechanism" object of a walker file.
 nlohmann::json mechanism_to_json(const kneed::Mechanism& m);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/simplest_walker.hpp"
 #include "io/atomic_file.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
@@ -191,6 +192,23 @@ std::string sweep_report(const analysis::SweepResult& r) {
   if (r.brute_force) out << "brute force:" << brute_force_summary(*r.brute_force) << "\n";
   out << r.strides << " strides simulated\n";
   return out.str();
+}
+
+nlohmann::json simplest_sweep_source(double start_slope) {
+  const analysis::SimplestWalker walker;
+  return {{"model", "simplest"},
+          {"start_slope", start_slope},
+          {"gait", "long"},
+          {"absolute_tolerance", walker.absolute_tolerance},
+          {"relative_tolerance", walker.relative_tolerance},
+          {"jacobian", "finite_differences"}};
+}
+
+nlohmann::json walker_sweep_source(nlohmann::json source, double start_slope, int walk_steps, const std::string& jacobian) {
+  source["start_slope"] = start_slope;
+  source["walk_steps"] = walk_steps;
+  source["jacobian"] = jacobian;
+  return source;
 }
 
 }  // namespace pdw::io

@@ -44,4 +44,10 @@ std::string sweep_report(const analysis::SweepResult& result);
 void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepResult& result,
                         const analysis::SweepSettings& settings, const SweepContext& context);
 
+// sweep.json's "source" for the simplest model, its long-period gait solved for at `start_slope`.
+nlohmann::json simplest_sweep_source(double start_slope);
+// A walker's source (io/gait_files.hpp) with where its sweep started: start_slope, walk_steps and
+// the Jacobian ("exact" or "finite_differences").
+nlohmann::json walker_sweep_source(nlohmann::json source, double start_slope, int walk_steps, const std::string& jacobian);
+
 }  // namespace pdw::io
