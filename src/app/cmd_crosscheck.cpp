@@ -5,6 +5,7 @@
 #include "app/terminal.hpp"
 #include "evolve/crosscheck.hpp"
 #include "io/crosscheck_files.hpp"
+#include "io/output_schema.hpp"
 #include "io/walker_file.hpp"
 
 namespace {
@@ -39,7 +40,8 @@ void run(const Options& o) {
   std::cout << pdw::io::crosscheck_table(results);
   if (!o.out.empty()) {
     pdw::io::write_crosscheck_files(o.out, results, o.settings);
-    std::cerr << "pdw crosscheck: wrote " << o.out << "/crosscheck.json, " << o.out << "/crosscheck.csv\n";
+    namespace file = pdw::io::schema::file;
+    std::cerr << "pdw crosscheck: wrote " << o.out << "/" << file::crosscheck_json << ", " << o.out << "/" << file::crosscheck_csv << "\n";
   }
 }
 

@@ -17,6 +17,7 @@
 #include "evolve/sweep_models.hpp"
 #include "io/gait_files.hpp"
 #include "io/mechanism_file.hpp"
+#include "io/output_schema.hpp"
 #include "io/slope_range.hpp"
 #include "io/sweep_files.hpp"
 #include "io/walker_file.hpp"
@@ -149,20 +150,14 @@ void run(const Options& o) {
   }
   pdw::app::print_warnings("pdw sweep", m.sweep.warnings);
   std::cerr << pdw::io::sweep_report(result);
-  pdw::io::SweepContext context{m.source,
-                                      {{"spec", range.spec},
-                                       {"count", range.slopes.size()},
-                                       {"first", range.slopes.front()},
-                                       {"last", range.slopes.back()},
-                                       {"step", range.step}},
-                                      m.sweep.coordinates,
-                                      m.sweep.warnings};
+  const pdw::io::SweepContext context{m.source, pdw::io::slopes_json(range), m.sweep.coordinates, m.sweep.warnings};
   if (o.out.empty()) {
     std::cout << pdw::io::sweep_json(result, settings, context).dump(1) << "\n";
     return;
   }
   pdw::io::write_sweep_files(o.out, result, settings, context);
-  std::cerr << "pdw sweep: wrote " << o.out << "/sweep.json, " << o.out << "/sweep.csv\n";
+  std::cerr << "pdw sweep: wrote " << o.out << "/" << pdw::io::schema::file::sweep_json << ", " << o.out << "/"
+            << pdw::io::schema::file::sweep_csv << "\n";
   if (!o.no_plot) plot(o.out);
 }
 

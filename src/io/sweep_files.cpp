@@ -211,4 +211,8 @@ nlohmann::json walker_sweep_source(nlohmann::json source, double start_slope, in
   return source;
 }
 
+nlohmann::json slopes_json(const SlopeRange& r) {
+  return {{"spec", r.spec}, {"count", r.slopes.size()}, {"first", r.slopes.front()}, {"last", r.slopes.back()}, {"step", r.step}};
+}
+
 }  // namespace pdw::io

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "analysis/sweep.hpp"
+#include "io/slope_range.hpp"
 
 namespace pdw::io {
 
@@ -44,6 +45,8 @@ std::string sweep_report(const analysis::SweepResult& result);
 void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepResult& result,
                         const analysis::SweepSettings& settings, const SweepContext& context);
 
+// sweep.json's "slopes": the spec as written, count, first, last, step.
+nlohmann::json slopes_json(const SlopeRange& range);
 // sweep.json's "source" for the simplest model, its long-period gait solved for at `start_slope`.
 nlohmann::json simplest_sweep_source(double start_slope);
 // A walker's source (io/gait_files.hpp) with where its sweep started: start_slope, walk_steps and
