@@ -34,6 +34,9 @@ constexpr double impact_step_fraction = 1e-6;
 // A trailing foot whose contact point rises faster than this after the heel-strike impulse has
 // left the ground (the impulse problem gives it exactly 0 when the ground still holds it).
 constexpr double lift_off_speed = 1e-9;
+// After a heel-strike impulse the landing foot's contact point has stopped: it moves down at less
+// than this fraction of its landing speed (ODE's softness leaves ~1e-6 of it).
+constexpr double landing_stop_fraction = 1e-3;
 // Runaway energy: a passive walker only loses mechanical energy; a gain this large (in units of
 // M·|g|·L) is the integrator exploding.
 constexpr double energy_gain_limit = 0.05;
@@ -124,6 +127,7 @@ struct WalkerSim::Impl {
     std::array<G, 2> g{};
     for (int i = 0; i < 2; ++i)
       g[i] = !settings.persistent_contacts                  ? G::collide
+             : kind == StepKind::impact && i == released_foot ? G::frictionless
              : state.foot_down[i]                           ? (short_step ? G::held : G::resting)
              : state.foot_cleared[i] && kind != StepKind::settle ? G::may_land
                                                             : G::passes;
@@ -347,17 +351,13 @@ struct WalkerSim::Impl {
     state.time += h;
   }
 
-  // The impulse of the impact just located, in a step of its own; then the trailing foot of a
-  // heel strike leaves the ground unless the impulse left it pressed.
-  void apply_impact() {
-    const double h = impact_step_fraction * settings.dt;
-    bodies.canonicalise_quaternions();
-    const ode::WalkerBodyStates before = bodies.state();
+  // One impulse step from `before` (the bodies are there): a knee the impulse lets go of slower
+  // than hold_rate() is held, solved again with its stop two-sided.
+  void solve_impact(const ode::WalkerBodyStates& before, double h) {
     std::array<bool, 2> in_problem{};
     for (int i = 0; i < 2; ++i) in_problem[i] = !state.knee_locked[i] && at_stop(i, StepKind::impact);
     sync_knee_stops(StepKind::impact);
     integrate(h, /*impact=*/true);
-    // A knee the impulse lets go of slower than hold_rate() is held: solved again with its stop two-sided.
     std::array<bool, 2> hold{};
     for (int i = 0; i < 2; ++i)
       hold[i] = in_problem[i] && settings.persistent_contacts && probe.flexion_rate[i] > release_speed &&
@@ -366,6 +366,40 @@ struct WalkerSim::Impl {
       bodies.set_state(before);
       sync_knee_stops(StepKind::impact, hold);
       integrate(h, /*impact=*/true);
+    }
+  }
+  int released_foot = -1;  // a foot whose contact has no friction in the impulse step (apply_impact)
+
+  // The impulse of the impact just located, in a step of its own; then the trailing foot of a
+  // heel strike leaves the ground unless the impulse left it pressed.
+  //
+  // With Coulomb friction a trailing foot that the impulse lifts is solved again with a
+  // frictionless contact.  ODE bounds a friction row by mu times the normal force of the problem
+  // solved without friction (dContactApprox1 in its LCP solver); when that force is positive and
+  // the full problem's is zero, the unloaded foot keeps a tangential impulse, as with unbounded
+  // friction.  A contact that separates carries no impulse, friction included, so the second
+  // solution is the consistent one when the foot still lifts and the landing foot has stopped;
+  // otherwise the first stands (ODE's solver can fail on the second problem: measured once, at
+  // dt 0.00025, where the impulse step is 2.5e-10 long).  On evolved-curriculum-slope0.21 the held
+  // foot cut the trailing knee's rate after heel strike by 3 % at every dt (docs/crosscheck.md).
+  void apply_impact() {
+    const double h = impact_step_fraction * settings.dt;
+    bodies.canonicalise_quaternions();
+    const ode::WalkerBodyStates before = bodies.state();
+    const int landing = trailing_foot >= 0 ? 1 - trailing_foot : -1;
+    const double landing_speed = landing >= 0 ? bodies.foot_normal_velocity(landing) : 0.0;
+    solve_impact(before, h);
+    if (settings.coulomb_friction > 0.0 && trailing_foot >= 0 && state.foot_down[trailing_foot] && lifting(trailing_foot)) {
+      const ode::WalkerBodyStates first = bodies.state();
+      released_foot = trailing_foot;
+      bodies.set_state(before);
+      solve_impact(before, h);
+      released_foot = -1;
+      const bool landed = bodies.foot_normal_velocity(landing) > landing_stop_fraction * landing_speed;
+      if (!(landed && lifting(trailing_foot))) {
+        bodies.set_state(first);
+        measure();
+      }
     }
     state.time += h;
     detect_events(/*after_impact=*/true);

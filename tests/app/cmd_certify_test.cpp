@@ -15,7 +15,7 @@ const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 TEST(CmdCertify, AWalkerThatDoesNotSettleExitsOneNamingTheCheck) {
   const auto dir = pdw_test::scratch("pdw_cmd_certify_test");
   std::filesystem::remove_all(dir);
-  const auto r = pdw_test::pdw("certify " + walkers + "evolved-rest-slope0.14.json --steps 40 --out " + dir.string(), 600);
+  const auto r = pdw_test::pdw("certify " + walkers + "slope0.1-rest.json --steps 40 --out " + dir.string(), 600);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL  periodic: ODE free walk of 40 steps: not periodic"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("not certified: periodic:"), std::string::npos) << r.output;

@@ -60,9 +60,11 @@ TEST(Certify, EveryShippedGeneWalkerRecordsItsVerdict) {
 }
 
 TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
-  // evolved-rest-slope0.14's step periods wander (spread ~2e-2 at the best k, docs/certify.md): no
-  // period, no orbit; the exact model's walk scuffs and falls, so it has no period either.
-  const Certificate c = certify_walker(shipped("evolved-rest-slope0.14"));
+  // slope0.1-rest converges slowly (max |λ| 0.84, docs/certify.md): after 40 steps its walk is
+  // still ~1e-3 off its orbit, so it has no period within the tolerance and no orbit is sought.
+  CertifySettings s;
+  s.steps = 40;
+  const Certificate c = certify_walker(shipped("slope0.1-rest"), s);
   EXPECT_FALSE(c.certified);
   ASSERT_NE(c.first_failure(), nullptr);
   EXPECT_EQ(c.first_failure()->name, "periodic");
@@ -70,8 +72,8 @@ TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
   EXPECT_FALSE(check(c, "orbit").passed);
   EXPECT_FALSE(check(c, "stable").passed);
   EXPECT_FALSE(check(c, "exact_period").passed);
-  EXPECT_EQ(c.exact_period, 0);
-  EXPECT_NE(c.verdict_line().find("not certified: periodic: "), std::string::npos) << c.verdict_line();
+  EXPECT_NE(c.verdict_line().find("not certified: periodic: ODE free walk of 40 steps: not periodic"), std::string::npos)
+      << c.verdict_line();
 }
 
 TEST(Certify, SettingsOutOfRangeAreRefusedByName) {

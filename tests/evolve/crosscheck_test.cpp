@@ -7,7 +7,10 @@
 
 #include <cmath>
 
+#include "evolve/kneed_walk.hpp"
+#include "evolve/walker_stride_map.hpp"
 #include "io/walker_file.hpp"
+#include "kneed/from_genes.hpp"
 
 namespace pdw::evolve {
 namespace {
@@ -96,6 +99,31 @@ TEST(Crosscheck, WithUnboundedFrictionTheStatesDoNotConverge) {
   EXPECT_GT(r.ode[1].cycle_difference.section, 1e-2);
   EXPECT_LT(r.orders.cycle_section[0], 0.3);
   EXPECT_GT(std::abs(r.ode[0].cycle.max_multiplier - r.exact_cycle.max_multiplier), 0.02);
+}
+
+// The heel strike lifts the trailing foot, so its contact carries no impulse.  ODE's solver bounds
+// friction by the normal force of the frictionless problem, which on evolved-curriculum-slope0.21
+// is positive: the lifted foot kept a tangential impulse and one stride from the exact fixed
+// point ended 3.0e-2 away at every dt (measured).  Solved again without that contact
+// (sim/walker_sim.cpp) the stride differs by 4.1e-4 at dt 0.001 and 2.0e-4 at 0.0005 (measured).
+TEST(Crosscheck, TheTrailingFootThatAHeelStrikeLiftsCarriesNoFriction) {
+  const Walker w = shipped("evolved-curriculum-slope0.21.json");
+  const KneedWalker k{kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
+  const Eigen::VectorXd x = kneed_gait_series(k, 80).sections.back();  // the exact orbit (max |λ| 0.58)
+  const analysis::StrideOutcome exact = kneed_section_map(k)(x);
+  ASSERT_TRUE(exact.ok) << exact.failure;
+  auto difference = [&](double dt, double mu) {
+    SimSettings sim;
+    sim.dt = dt;
+    sim.coulomb_friction = mu;
+    const analysis::StrideOutcome ode = walker_stride_map(w, sim)(x);
+    EXPECT_TRUE(ode.ok) << ode.failure;
+    return ode.ok ? (ode.next - exact.next).lpNorm<Eigen::Infinity>() / exact.next.lpNorm<Eigen::Infinity>() : 1.0;
+  };
+  const double coarse = difference(0.001, 1000), fine = difference(0.0005, 1000);
+  EXPECT_LT(coarse, 8e-4);
+  EXPECT_NEAR(convergence_order(0.001, coarse, 0.0005, fine), 1.0, 0.2);
+  EXPECT_GT(difference(0.001, 0), 2e-2);  // unbounded friction holds the foot, as ODE does
 }
 
 }  // namespace

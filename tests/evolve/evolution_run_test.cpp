@@ -237,10 +237,11 @@ TEST(EvolutionRun, WithCertifyRequiredTheWinnerCarriesItsCertificate) {
 }
 
 TEST(EvolutionRun, ARobustWinnerThatIsNotCertifiedDoesNotCount) {
-  // evolved-rest-slope0.14 walks at its slope, robust at 2 steps, but its ODE walk never settles.
+  // evolved-rest-slope0.15 walks its first steps at its slope (robust at 2 steps) and falls after
+  // 4, so its ODE walk has no period.
   auto config = pdw_test::seeded_config();
-  config.problem.slope = 0.14;
-  config.start_from = {pdw_test::shipped_walker("evolved-rest-slope0.14.json")};
+  config.problem.slope = 0.15;
+  config.start_from = {pdw_test::shipped_walker("evolved-rest-slope0.15.json")};
   config.problem.evolve_push = false;
   config.ga.population = 2;
   config.ga.generations = 0;

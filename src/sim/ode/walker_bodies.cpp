@@ -220,8 +220,10 @@ int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<Foot
   const dWorldID w = dBodyGetWorld(legs_[0].thigh);
   // No bounce: plastic impacts (section 2).  Friction unbounded (no slip, section 2), or Coulomb's:
   // the friction pyramid bounds each tangential row by mu times the normal row's force.
-  auto attach = [&](dContact& contact, dBodyID body) {
-    if (coulomb_friction_ > 0.0) {
+  auto attach = [&](dContact& contact, dBodyID body, bool frictionless = false) {
+    if (frictionless) {
+      contact.surface.mu = 0.0;  // ODE makes no tangential rows for mu = 0
+    } else if (coulomb_friction_ > 0.0) {
       contact.surface.mode |= dContactApprox1;
       contact.surface.mu = coulomb_friction_;
     } else {
@@ -233,7 +235,8 @@ int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<Foot
   for (int i = 0; i < 2; ++i) {
     Leg& leg = legs_[i];
     const double depth = foot_depth(i);
-    if (feet[i] == FootGround::resting || (feet[i] == FootGround::may_land && depth >= 0.0)) {
+    if (feet[i] == FootGround::resting || feet[i] == FootGround::frictionless ||
+        (feet[i] == FootGround::may_land && depth >= 0.0)) {
       // The contact at the sphere's lowest point.  Its depth is left to the normal row's target
       // velocity (ODE's own push-out only pushes, and only beyond the surface layer).
       dContact contact{};
@@ -245,7 +248,7 @@ int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<Foot
       contact.geom.g2 = ground_.id();
       contact.surface.mode = dContactMotionN;
       contact.surface.motionN = depth_rate * depth;
-      attach(contact, leg.shank);
+      attach(contact, leg.shank, feet[i] == FootGround::frictionless);
     } else if (feet[i] == FootGround::held) {
       // The lowest point pinned where it is, its height pulled to the ground by the joint's ERP
       // (world ERP scaled to the step: the same speed as a resting contact's).

@@ -56,7 +56,8 @@ class WalkerBodies {
   // that starts a restarted stride inside the ground, from a perturbed section state, rises out).
   // `held` pins a resting foot's lowest point for the step (a two-sided contact that cannot let
   // go).  `collide` is ODE's own sphere-plane contact, made only while they touch (for comparison).
-  enum class FootGround { resting, held, may_land, passes, collide };
+  // `frictionless` is a resting contact without its tangential rows: it can only push.
+  enum class FootGround { resting, held, may_land, passes, collide, frictionless };
 
   // Creates this step's contact joints: the feet as `feet` says, the boxes wherever ODE finds
   // them touching.  Returns the number of box (thigh/shank) contacts, which a walker that walks
