@@ -21,7 +21,7 @@ using SmallVector = std::array<T, Max>;
 template <class T, std::size_t Max>
 bool cholesky_factor(SmallMatrix<T, Max>& a, int n) {
   using std::sqrt;
-  assert(n <= Max);
+  assert(n >= 0 && static_cast<std::size_t>(n) <= Max);
   for (int j = 0; j < n; ++j) {
     T d = a[j][j];
     for (int k = 0; k < j; ++k) d -= a[j][k] * a[j][k];
