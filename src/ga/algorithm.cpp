@@ -115,8 +115,6 @@ GaState evaluate_start(const GaSettings& s, GaState state, Rng& rng, Evaluator& 
   return state;
 }
 
-std::string num(double v) { return exact_text(v); }  // the bits, as in checkpoints
-
 std::vector<double> random_genome(const Bounds& b, Rng& rng) {
   std::vector<double> genes(b.lo.size());
   for (std::size_t g = 0; g < genes.size(); ++g) genes[g] = rng.uniform(b.lo[g], b.hi[g]);
@@ -129,8 +127,9 @@ void check_genome(const Problem& problem, const Bounds& b, std::span<const doubl
                                 std::to_string(problem.dimension()));
   for (std::size_t g = 0; g < genome.size(); ++g)
     if (!(genome[g] >= b.lo[g] && genome[g] <= b.hi[g]))
-      throw std::invalid_argument(what + ": gene " + std::to_string(g) + " = " + num(genome[g]) +
-                                  " lies outside its bounds [" + num(b.lo[g]) + ", " + num(b.hi[g]) + "]");
+      throw std::invalid_argument(what + ": gene " + std::to_string(g) + " = " + exact_text(genome[g]) +
+                                  " lies outside its bounds [" + exact_text(b.lo[g]) + ", " + exact_text(b.hi[g]) +
+                                  "]");
 }
 
 }  // namespace

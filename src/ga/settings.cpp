@@ -30,10 +30,8 @@ namespace {
   throw std::invalid_argument("GA settings: " + field + " = " + value + ", expected " + expected);
 }
 
-std::string num(double v) { return exact_text(v); }  // the bits, as in checkpoints
-
 void check_probability(const std::string& field, double p) {
-  if (!(p >= 0.0 && p <= 1.0)) bad(field, num(p), "a probability in [0, 1]");
+  if (!(p >= 0.0 && p <= 1.0)) bad(field, exact_text(p), "a probability in [0, 1]");
 }
 
 template <class E, std::size_t N>
@@ -56,11 +54,11 @@ void validate(const GaSettings& s) {
   check_probability("gene_mutation_probability", s.gene_mutation_probability);
   if (s.crossover_points < 1) bad("crossover_points", std::to_string(s.crossover_points), "at least 1");
   if (!(s.mutation_rate >= 0.0 && std::isfinite(s.mutation_rate)))
-    bad("mutation_rate", num(s.mutation_rate), "a finite number >= 0");
+    bad("mutation_rate", exact_text(s.mutation_rate), "a finite number >= 0");
   if (s.elitism >= s.population)
     bad("elitism", std::to_string(s.elitism), "fewer than population (" + std::to_string(s.population) + ")");
   if (std::isnan(s.worst_fitness) || s.worst_fitness == std::numeric_limits<double>::infinity())
-    bad("worst_fitness", num(s.worst_fitness), "a number below any real fitness (-inf allowed)");
+    bad("worst_fitness", exact_text(s.worst_fitness), "a number below any real fitness (-inf allowed)");
   if (s.stages.empty()) bad("stages", "[]", "at least one stage");
   for (std::size_t i = 0; i < s.stages.size(); ++i) {
     const auto& c = s.stages[i].advance_when;
@@ -90,8 +88,8 @@ void validate(const GaSettings& s, const Problem& problem) {
                                 std::to_string(d));
   for (std::size_t i = 0; i < d; ++i)
     if (!(std::isfinite(b.lo[i]) && std::isfinite(b.hi[i]) && b.lo[i] <= b.hi[i]))
-      throw std::invalid_argument("GA problem: bounds of gene " + std::to_string(i) + " are [" + num(b.lo[i]) +
-                                  ", " + num(b.hi[i]) + "], expected finite lo <= hi");
+      throw std::invalid_argument("GA problem: bounds of gene " + std::to_string(i) + " are [" +
+                                  exact_text(b.lo[i]) + ", " + exact_text(b.hi[i]) + "], expected finite lo <= hi");
 }
 
 std::string_view to_string(MutationScale v) { return v == MutationScale::range ? "range" : "value"; }

@@ -9,7 +9,7 @@
 namespace pdw::io {
 namespace {
 
-std::string error_of(const std::string& toml) {
+std::string toml_error_of(const std::string& toml) {
   try {
     parse_experiment_config(toml, "test.toml");
   } catch (const std::runtime_error& e) {
@@ -28,40 +28,40 @@ TEST(ExperimentConfigToml, TheShippedPaperTomlIsThePapersConfig) {
 }
 
 TEST(ExperimentConfigToml, BadValuesNameTheKeyTheValueAndWhatWasExpected) {
-  EXPECT_EQ(error_of("[ga]\npopulation = -3\n"),
+  EXPECT_EQ(toml_error_of("[ga]\npopulation = -3\n"),
             "config 'test.toml': key 'ga.population' = -3: expected a whole number in [2, 100000]");
-  EXPECT_EQ(error_of("[ga]\npopulation = 3.0\n"),
+  EXPECT_EQ(toml_error_of("[ga]\npopulation = 3.0\n"),
             "config 'test.toml': key 'ga.population' = 3.0: expected a whole number in [2, 100000]");
-  EXPECT_EQ(error_of("[ga]\npopulaton = 3\n").rfind("config 'test.toml': key 'ga.populaton' is unknown (expected one of: population, ", 0), 0u);
-  EXPECT_EQ(error_of("[gaa]\n").rfind("config 'test.toml': key 'gaa' is unknown (expected one of: walker, sim, ga, ", 0), 0u);
-  EXPECT_EQ(error_of("[sim]\ndt = \"fast\"\n"),
+  EXPECT_EQ(toml_error_of("[ga]\npopulaton = 3\n").rfind("config 'test.toml': key 'ga.populaton' is unknown (expected one of: population, ", 0), 0u);
+  EXPECT_EQ(toml_error_of("[gaa]\n").rfind("config 'test.toml': key 'gaa' is unknown (expected one of: walker, sim, ga, ", 0), 0u);
+  EXPECT_EQ(toml_error_of("[sim]\ndt = \"fast\"\n"),
             "config 'test.toml': key 'sim.dt' = \"fast\": expected a number in [1e-06, 0.1] (time units)");
-  EXPECT_EQ(error_of("[sim]\ndt = nan\n"), "config 'test.toml': key 'sim.dt' = nan: expected a number in [1e-06, 0.1] (time units)");
-  EXPECT_EQ(error_of("[ga]\nmutation_scale = \"size\"\n"),
+  EXPECT_EQ(toml_error_of("[sim]\ndt = nan\n"), "config 'test.toml': key 'sim.dt' = nan: expected a number in [1e-06, 0.1] (time units)");
+  EXPECT_EQ(toml_error_of("[ga]\nmutation_scale = \"size\"\n"),
             "config 'test.toml': key 'ga.mutation_scale' = \"size\": expected one of: range, value");
-  EXPECT_EQ(error_of("[[stage]]\nmax_time = 0\n"),
+  EXPECT_EQ(toml_error_of("[[stage]]\nmax_time = 0\n"),
             "config 'test.toml': key 'stage[0].max_time' and max_steps are both 0: evaluations would never end");
-  EXPECT_EQ(error_of("[[stage]]\nmax_time = 5\n[[stage]]\nalfa = 1\n").rfind("config 'test.toml': key 'stage[1].alfa' is unknown", 0), 0u);
+  EXPECT_EQ(toml_error_of("[[stage]]\nmax_time = 5\n[[stage]]\nalfa = 1\n").rfind("config 'test.toml': key 'stage[1].alfa' is unknown", 0), 0u);
 }
 
 // TOML itself forbids a key or a table given twice (the last one must not win silently), and the
 // reader nests at most 256 values deep: a config a million brackets deep is refused, not a crash.
 TEST(ExperimentConfigToml, AKeyOrTableGivenTwiceAndDeepNestingAreRefused) {
-  EXPECT_EQ(error_of("[ga]\npopulation = 4\npopulation = 6\n"),
+  EXPECT_EQ(toml_error_of("[ga]\npopulation = 4\npopulation = 6\n"),
             "config 'test.toml': not valid TOML at line 3: Error while parsing key-value pair: cannot redefine existing "
             "integer 'population'");
-  EXPECT_EQ(error_of("[ga]\npopulation = 4\n[ga]\nseed = 3\n"),
+  EXPECT_EQ(toml_error_of("[ga]\npopulation = 4\n[ga]\nseed = 3\n"),
             "config 'test.toml': not valid TOML at line 3: Error while parsing table header: cannot redefine existing table 'ga'");
-  EXPECT_NE(error_of("a = " + std::string(1000000, '[') + std::string(1000000, ']') + "\n").find("exceeded maximum nested value depth"),
+  EXPECT_NE(toml_error_of("a = " + std::string(1000000, '[') + std::string(1000000, ']') + "\n").find("exceeded maximum nested value depth"),
             std::string::npos);
 }
 
 TEST(ExperimentConfigToml, CurriculumBoundListsMustMatchTheSlopes) {
-  EXPECT_EQ(error_of("[curriculum]\nslopes = [0.05, 0.1]\ntheta_max = [0.4]\n"),
+  EXPECT_EQ(toml_error_of("[curriculum]\nslopes = [0.05, 0.1]\ntheta_max = [0.4]\n"),
             "config 'test.toml': key 'curriculum.theta_max' has 1 entries, expected one per slope (2)");
-  EXPECT_EQ(error_of("[walker]\nevolve_push = true\n[curriculum]\nslopes = [0.05]\npush_max = [0.7]\n"),
+  EXPECT_EQ(toml_error_of("[walker]\nevolve_push = true\n[curriculum]\nslopes = [0.05]\npush_max = [0.7]\n"),
             "config 'test.toml': key 'curriculum.push_max' = [0.7]: expected an array of numbers in [0, 0.6] (rad/s)");
-  EXPECT_EQ(error_of("[curriculum]\nslopes = [0.05]\npush_max = [0.5]\n"),
+  EXPECT_EQ(toml_error_of("[curriculum]\nslopes = [0.05]\npush_max = [0.5]\n"),
             "config 'test.toml': key 'curriculum.push_max' needs walker.evolve_push = true (it bounds the evolved push)");
 }
 
@@ -84,7 +84,7 @@ TEST(ExperimentConfigToml, StartWalkersAreReadRelativeToTheConfigFile) {
   EXPECT_EQ(c.start_from[0].path, std::filesystem::path(PDW_SOURCE_ROOT) / "assets/walkers/slope0.1-rest.json");
   EXPECT_EQ(c.start_from[0].walker.slope, 0.1);
   EXPECT_EQ(to_json(c)["walker"]["start_from"], nlohmann::json({c.start_from[0].path.string()}));
-  EXPECT_NE(error_of("[walker]\nstart_from = \"missing.json\"\n").find("missing.json': cannot be opened"),
+  EXPECT_NE(toml_error_of("[walker]\nstart_from = \"missing.json\"\n").find("missing.json': cannot be opened"),
             std::string::npos);
 }
 

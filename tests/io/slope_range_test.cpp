@@ -11,7 +11,7 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-std::string error_of(const std::string& text) {
+std::string range_error_of(const std::string& text) {
   try {
     parse_slope_range(text);
   } catch (const SlopeRangeError& e) {
@@ -42,32 +42,32 @@ TEST(SlopeRange, CountListAndSingleSlope) {
 }
 
 TEST(SlopeRange, BadTextIsAnErrorThatSaysWhatWasExpected) {
-  EXPECT_THAT(error_of(""), HasSubstr("no slopes given"));
-  EXPECT_THAT(error_of("0.01:0.02"), HasSubstr("a range needs three fields A:B:STEP, found 2"));
-  EXPECT_THAT(error_of("0.01:x:0.001"), HasSubstr("the end B 'x' is not a finite number"));
-  EXPECT_THAT(error_of("0.01:0.02:"), HasSubstr("the step STEP is empty"));
-  EXPECT_THAT(error_of("0.01:0.02:0.001abc"), HasSubstr("'0.001abc' is not a finite number"));
-  EXPECT_THAT(error_of("nan"), HasSubstr("'nan' is not a finite number"));
-  EXPECT_THAT(error_of("0.01,0.01"), HasSubstr("must ascend strictly, but 0.01 follows 0.01"));
-  EXPECT_THAT(error_of("0.01:0.02:nx"), HasSubstr("the count 'nx' is not a whole number"));
-  EXPECT_THAT(error_of("0.01:0.02:n0"), HasSubstr("the count must be at least 1"));
-  EXPECT_THAT(error_of("0.01:0.02:0.001"), HasSubstr("no error"));
+  EXPECT_THAT(range_error_of(""), HasSubstr("no slopes given"));
+  EXPECT_THAT(range_error_of("0.01:0.02"), HasSubstr("a range needs three fields A:B:STEP, found 2"));
+  EXPECT_THAT(range_error_of("0.01:x:0.001"), HasSubstr("the end B 'x' is not a finite number"));
+  EXPECT_THAT(range_error_of("0.01:0.02:"), HasSubstr("the step STEP is empty"));
+  EXPECT_THAT(range_error_of("0.01:0.02:0.001abc"), HasSubstr("'0.001abc' is not a finite number"));
+  EXPECT_THAT(range_error_of("nan"), HasSubstr("'nan' is not a finite number"));
+  EXPECT_THAT(range_error_of("0.01,0.01"), HasSubstr("must ascend strictly, but 0.01 follows 0.01"));
+  EXPECT_THAT(range_error_of("0.01:0.02:nx"), HasSubstr("the count 'nx' is not a whole number"));
+  EXPECT_THAT(range_error_of("0.01:0.02:n0"), HasSubstr("the count must be at least 1"));
+  EXPECT_THAT(range_error_of("0.01:0.02:0.001"), HasSubstr("no error"));
   // Every message quotes the text and lists the forms.
-  EXPECT_THAT(error_of("0.01:0.02"), HasSubstr("'0.01:0.02': "));
-  EXPECT_THAT(error_of("0.01:0.02"), HasSubstr("(forms: A:B:STEP, A:B:nN, G, G1,G2,...)"));
+  EXPECT_THAT(range_error_of("0.01:0.02"), HasSubstr("'0.01:0.02': "));
+  EXPECT_THAT(range_error_of("0.01:0.02"), HasSubstr("(forms: A:B:STEP, A:B:nN, G, G1,G2,...)"));
 }
 
 TEST(SlopeRange, ReversedZeroOrNegativeStepAndTooManyAreErrors) {
-  EXPECT_THAT(error_of("0.02:0.01:0.001"), HasSubstr("the end B = 0.01 is below the start A = 0.02, expected A <= B"));
+  EXPECT_THAT(range_error_of("0.02:0.01:0.001"), HasSubstr("the end B = 0.01 is below the start A = 0.02, expected A <= B"));
   // start:step:end (seq's order) is recognised and the right spelling suggested.
-  EXPECT_THAT(error_of("0.009:0.00005:0.0195"), HasSubstr("written as start:step:end? then use 0.009:0.0195:5e-05"));
-  EXPECT_THAT(error_of("0.01:0.02:0"), HasSubstr("the step STEP = 0 must be > 0"));
-  EXPECT_THAT(error_of("0.01:0.02:-0.001"), HasSubstr("the step STEP = -0.001 must be > 0"));
-  EXPECT_THAT(error_of("0:1:1e-6"), HasSubstr("gives 1e+06 slopes, more than the limit of 100000"));
-  EXPECT_THAT(error_of("0:1:1e-300"), HasSubstr("more than the limit of 100000"));
-  EXPECT_THAT(error_of("0.1:0.1000000001:1e-12"), HasSubstr("below 1e-9 of the slopes themselves"));
+  EXPECT_THAT(range_error_of("0.009:0.00005:0.0195"), HasSubstr("written as start:step:end? then use 0.009:0.0195:5e-05"));
+  EXPECT_THAT(range_error_of("0.01:0.02:0"), HasSubstr("the step STEP = 0 must be > 0"));
+  EXPECT_THAT(range_error_of("0.01:0.02:-0.001"), HasSubstr("the step STEP = -0.001 must be > 0"));
+  EXPECT_THAT(range_error_of("0:1:1e-6"), HasSubstr("gives 1e+06 slopes, more than the limit of 100000"));
+  EXPECT_THAT(range_error_of("0:1:1e-300"), HasSubstr("more than the limit of 100000"));
+  EXPECT_THAT(range_error_of("0.1:0.1000000001:1e-12"), HasSubstr("below 1e-9 of the slopes themselves"));
   EXPECT_EQ(parse_slope_range("0:0.99999:0.00001").slopes.size(), 100000u);  // at the limit: accepted
-  EXPECT_THAT(error_of("0:1:n100001"), HasSubstr("gives 100001 slopes"));
+  EXPECT_THAT(range_error_of("0:1:n100001"), HasSubstr("gives 100001 slopes"));
 }
 
 }  // namespace
