@@ -11,7 +11,7 @@
 namespace pdw::analysis {
 namespace {
 
-std::string number(double v) { return significant_text(v, 4); }
+std::string shown(double v) { return significant_text(v, 4); }
 
 std::string multiplier_text(std::complex<double> v) {
   std::ostringstream s;
@@ -27,16 +27,16 @@ void add_period_reasons(const GaitAnalysis& r, std::vector<std::string>& reasons
   if (r.outcome == GaitOutcome::not_periodic) {
     const int best = nearest_period(r.tail_spreads);
     reasons.push_back("not periodic: no k <= " + std::to_string(s.max_period) + " with |x(n+k) - x(n)| <= " +
-                      number(s.periodicity_tolerance) + " over the last max(" + std::to_string(s.tail_steps) +
-                      ", 2k) steps (smallest spread " + number(r.tail_spreads[best - 1]) + " at k = " +
-                      std::to_string(best) + ", noise floor " + number(r.noise_floor) + ")");
+                      shown(s.periodicity_tolerance) + " over the last max(" + std::to_string(s.tail_steps) +
+                      ", 2k) steps (smallest spread " + shown(r.tail_spreads[best - 1]) + " at k = " +
+                      std::to_string(best) + ", noise floor " + shown(r.noise_floor) + ")");
     return;
   }
   reasons.push_back("periodic: period " + std::to_string(r.period) + " after a transient of " +
-                    std::to_string(r.transient_steps) + " steps (noise floor " + number(r.noise_floor) + ")");
+                    std::to_string(r.transient_steps) + " steps (noise floor " + shown(r.noise_floor) + ")");
   if (r.period > 1)
     reasons.push_back("period " + std::to_string(r.period) + ": the steps repeat only every " +
-                      std::to_string(r.period) + ", |x(n+1) - x(n)| = " + number(r.tail_spreads[0]) +
+                      std::to_string(r.period) + ", |x(n+1) - x(n)| = " + shown(r.tail_spreads[0]) +
                       " over the tail");
 }
 
@@ -61,7 +61,7 @@ void add_stability_reasons(const GaitAnalysis& r, std::vector<std::string>& reas
     if (std::abs(values[i]) >= 1.0) reasons.push_back("unstable: " + source + " " + multiplier_text(values[i]));
   }
   if (r.stable)
-    reasons.push_back("stable: largest " + source + " modulus " + number(r.max_floquet_modulus) + " < 1");
+    reasons.push_back("stable: largest " + source + " modulus " + shown(r.max_floquet_modulus) + " < 1");
   if (from_map && r.multipliers->pinned_count() > 0)
     reasons.push_back(std::to_string(r.multipliers->pinned_count()) +
                       " multiplier(s) pinned at 0 by the section's constraints, left out");
@@ -79,15 +79,15 @@ std::string PeriodicityVerdict::explanation() const {
 // walk's wander, never as the walk's verdict.
 void add_orbit_reasons(const GaitAnalysis& r, std::vector<std::string>& reasons) {
   const std::string k = std::to_string(r.orbit_period);
-  std::string text = "nearly periodic: the spread at k = " + k + " is within " + number(r.settings.near_periodic_factor) +
+  std::string text = "nearly periodic: the spread at k = " + k + " is within " + shown(r.settings.near_periodic_factor) +
                      "x the tolerance, so Newton ran on P^" + k + " from the last state: ";
   if (!r.fixed_point->converged) {
     reasons.push_back(text + "no orbit found (" + r.fixed_point->failure + ")");
     return;
   }
-  text += "an orbit of period " + k + " exists, |P^" + k + "(x) - x| = " + number(r.fixed_point->residual);
+  text += "an orbit of period " + k + " exists, |P^" + k + "(x) - x| = " + shown(r.fixed_point->residual);
   if (r.multipliers && r.multipliers->ok)
-    text += ", largest Floquet multiplier modulus " + number(r.multipliers->max_modulus) +
+    text += ", largest Floquet multiplier modulus " + shown(r.multipliers->max_modulus) +
             (r.multipliers->stable ? " (a stable orbit the walk wanders around)" : " (an unstable orbit)");
   reasons.push_back(text);
 }

@@ -81,14 +81,6 @@ BasinCell cell(const Walker& walker, const Basin& basin, const BasinSettings& s,
 
 }  // namespace
 
-const char* to_string(BasinOutcome o) {
-  switch (o) {
-    case BasinOutcome::converged: return "converged";
-    case BasinOutcome::other_gait: return "other_gait";
-    default: return "fell";
-  }
-}
-
 Basin measure_basin(const Walker& walker, const BasinSettings& s) {
   if (s.thetas.empty() || s.pushes.empty()) throw std::invalid_argument("basin: the theta and push grids must not be empty");
   if (s.steps < 1) throw std::invalid_argument("basin: steps = " + std::to_string(s.steps) + ", expected >= 1");

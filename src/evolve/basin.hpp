@@ -27,7 +27,14 @@ struct BasinSettings {
 };
 
 enum class BasinOutcome { converged, other_gait, fell };
-const char* to_string(BasinOutcome outcome);  // "converged", "other_gait", "fell"
+// Inline: src/io's basin files name the outcomes without linking the simulator's library.
+inline const char* to_string(BasinOutcome outcome) {
+  switch (outcome) {
+    case BasinOutcome::converged: return "converged";
+    case BasinOutcome::other_gait: return "other_gait";
+    default: return "fell";
+  }
+}
 
 struct BasinCell {
   double theta = 0.0, push = 0.0;

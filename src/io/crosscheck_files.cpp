@@ -73,13 +73,13 @@ json walker_json(const NamedCrosscheck& w) {
 std::string csv_number(double v) { return std::isfinite(v) ? exact_text(v) : ""; }
 
 // A relative difference or multiplier for the table: 3 significant digits, "-" when unknown.
-std::string shown(double v) {
+std::string table_text(double v) {
   if (!std::isfinite(v)) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2e", v);
   return buf;
 }
-std::string shown_order(double v) {
+std::string table_order(double v) {
   if (!std::isfinite(v)) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
@@ -88,7 +88,7 @@ std::string shown_order(double v) {
 
 std::string orders_text(const std::vector<double>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + shown_order(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + table_order(v[i]);
   return s.empty() ? "-" : s;
 }
 
@@ -149,9 +149,9 @@ std::string crosscheck_table(const std::vector<NamedCrosscheck>& walkers) {
     out << line;
     for (const auto& o : r.ode) {
       std::snprintf(line, sizeof line, "  %10s %10s %10s %10s %10s %10s %10s %9s\n", significant_text(o.dt, 4).c_str(),
-                    shown(o.first_step_difference.period).c_str(), shown(o.first_step_difference.section).c_str(),
-                    shown(o.stride_difference.period).c_str(), shown(o.stride_difference.section).c_str(),
-                    shown(o.cycle_difference.period).c_str(), shown(o.cycle_difference.section).c_str(),
+                    table_text(o.first_step_difference.period).c_str(), table_text(o.first_step_difference.section).c_str(),
+                    table_text(o.stride_difference.period).c_str(), table_text(o.stride_difference.section).c_str(),
+                    table_text(o.cycle_difference.period).c_str(), table_text(o.cycle_difference.section).c_str(),
                     std::isfinite(o.cycle.max_multiplier) ? significant_text(o.cycle.max_multiplier, 4).c_str() : "-");
       out << line;
       for (const auto* failure : {&o.first_step.failure, &o.stride.failure, &o.cycle.failure})

@@ -41,13 +41,13 @@ json fields_json(const std::vector<evolve::Field<Target>>& fields, const Target&
 }
 
 // A value as the user wrote it, for messages (JSON would print NaN and infinities as null).
-std::string shown(const json& v) {
+std::string typed_text(const json& v) {
   if (v.is_number_float() && !std::isfinite(v.get<double>()))
     return std::isnan(v.get<double>()) ? "nan" : (v.get<double>() > 0 ? "inf" : "-inf");
   return v.dump();
 }
 
-struct Reader {
+struct ConfigReader {
   const std::string& source;
   const fs::path& base_dir;
 
@@ -57,7 +57,7 @@ struct Reader {
   }
 
   [[noreturn]] void bad(const std::string& key, const json& v, const evolve::Setting& s) const {
-    throw evolve::SettingError(name(key) + " = " + shown(v) + ": expected " + s.expected());
+    throw evolve::SettingError(name(key) + " = " + typed_text(v) + ": expected " + s.expected());
   }
 
   std::vector<evolve::StartWalker> walkers(const json& v, const std::string& key, const evolve::Setting& s) const {
@@ -115,7 +115,7 @@ struct Reader {
         break;
       case SettingType::walker_files: out = walkers(v, key, s); break;
     }
-    s.check(out, name(key), shown(v));
+    s.check(out, name(key), typed_text(v));
     return out;
   }
 
@@ -160,7 +160,7 @@ json to_json(const evolve::ExperimentConfig& config) {
 }
 
 evolve::ExperimentConfig experiment_config_from_json(const json& root, const std::string& source, const fs::path& base_dir) {
-  const Reader r{source, base_dir};
+  const ConfigReader r{source, base_dir};
   if (!root.is_object()) throw std::runtime_error("config '" + source + "': expected tables of keys at the top level");
   evolve::ExperimentConfig c = evolve::paper_config();
   std::string sections;

@@ -61,20 +61,20 @@ json stats_json(const ga::GenerationStats& s) {
 
 // ---- reading: every accessor names the JSON path of what it reads ---------------------------
 
-struct Reader {
+struct CheckpointReader {
   const json& j;
   std::string path;
 
   [[noreturn]] void fail(const std::string& expected) const {
     throw std::runtime_error("GA checkpoint: " + path + " = " + j.dump().substr(0, 80) + ", expected " + expected);
   }
-  Reader at(const std::string& key) const {
+  CheckpointReader at(const std::string& key) const {
     if (!j.is_object()) fail("an object");
     const auto it = j.find(key);
     if (it == j.end()) throw std::runtime_error("GA checkpoint: " + path + " has no key '" + key + "'");
     return {*it, path + "." + key};
   }
-  Reader at(std::size_t i) const { return {j[i], path + "[" + std::to_string(i) + "]"}; }
+  CheckpointReader at(std::size_t i) const { return {j[i], path + "[" + std::to_string(i) + "]"}; }
   std::size_t size() const {
     if (!j.is_array()) fail("an array");
     return j.size();
@@ -130,7 +130,7 @@ struct Reader {
   }
 };
 
-ga::Individual read_individual(const Reader& r) {
+ga::Individual read_individual(const CheckpointReader& r) {
   ga::Individual ind;
   ind.genes = r.at("genes").reals();
   ind.evaluation.fitness = r.at("fitness").real();
@@ -140,7 +140,7 @@ ga::Individual read_individual(const Reader& r) {
   return ind;
 }
 
-ga::GenerationStats read_stats(const Reader& r) {
+ga::GenerationStats read_stats(const CheckpointReader& r) {
   ga::GenerationStats s;
   s.generation = r.at("generation").index();
   s.stage = r.at("stage").index();
@@ -213,12 +213,12 @@ json ga_state_to_json(const ga::GaState& s) {
 }
 
 ga::GaState ga_state_from_json(const json& j) {
-  const Reader r{j, "$"};
+  const CheckpointReader r{j, "$"};
   if (r.at("format").text() != ga_state_format) r.at("format").fail(std::string("\"") + ga_state_format + "\"");
   if (r.at("version").integer() != ga_state_version) r.at("version").fail(std::to_string(ga_state_version));
   ga::GaState s;
   s.seed = r.at("seed").hex();
-  const Reader rng = r.at("rng");
+  const CheckpointReader rng = r.at("rng");
   if (rng.size() != 4) rng.fail("4 words");
   for (std::size_t i = 0; i < 4; ++i) s.rng[i] = rng.at(i).hex();
   s.generation = r.at("generation").index();
@@ -229,14 +229,14 @@ ga::GaState ga_state_from_json(const json& j) {
   s.outcome_totals = r.at("outcome_totals").counts();
   s.metric_names = r.at("metric_names").texts();
   s.outcome_names = r.at("outcome_names").texts();
-  const Reader pop = r.at("population");
+  const CheckpointReader pop = r.at("population");
   for (std::size_t i = 0; i < pop.size(); ++i) s.population.push_back(read_individual(pop.at(i)));
-  const Reader best = r.at("best_per_stage");
+  const CheckpointReader best = r.at("best_per_stage");
   for (std::size_t i = 0; i < best.size(); ++i) {
-    const Reader b = best.at(i);
+    const CheckpointReader b = best.at(i);
     s.best_per_stage.push_back({b.at("stage").index(), b.at("generation").index(), read_individual(b.at("individual"))});
   }
-  const Reader history = r.at("history");
+  const CheckpointReader history = r.at("history");
   for (std::size_t i = 0; i < history.size(); ++i) s.history.push_back(read_stats(history.at(i)));
   check_consistent(s);
   return s;

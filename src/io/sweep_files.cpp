@@ -14,7 +14,7 @@ namespace pdw::io {
 namespace {
 
 using nlohmann::json;
-namespace key = schema::sweep;
+namespace sweep_key = schema::sweep;
 
 json states_json(const std::vector<Eigen::VectorXd>& states) {
   json out = json::array();
@@ -24,14 +24,14 @@ json states_json(const std::vector<Eigen::VectorXd>& states) {
 
 json point_json(const analysis::OrbitPoint& p) {
   const auto& m = p.multipliers;
-  return {{key::slope, p.slope},
-          {key::fixed_point, json_vector(p.x)},
-          {key::orbit, states_json(p.orbit)},
-          {key::step_periods, json_numbers(p.step_periods)},
-          {key::multipliers, m.ok ? json_complex(m.values) : json::array()},
-          {key::pinned, m.ok ? json(m.pinned) : json::array()},
+  return {{sweep_key::slope, p.slope},
+          {sweep_key::fixed_point, json_vector(p.x)},
+          {sweep_key::orbit, states_json(p.orbit)},
+          {sweep_key::step_periods, json_numbers(p.step_periods)},
+          {sweep_key::multipliers, m.ok ? json_complex(m.values) : json::array()},
+          {sweep_key::pinned, m.ok ? json(m.pinned) : json::array()},
           {"max_modulus", m.ok ? json_number(m.max_modulus) : json(nullptr)},
-          {key::stable, m.ok && m.stable},
+          {sweep_key::stable, m.ok && m.stable},
           {"residual", json_number(p.residual)}};
 }
 
@@ -39,39 +39,39 @@ json branch_json(const analysis::Branch& b, std::size_t index) {
   json points = json::array();
   for (const auto& p : b.points) points.push_back(point_json(p));
   return {{"index", index},
-          {key::period, b.period},
+          {sweep_key::period, b.period},
           {"parent", b.parent >= 0 ? json(b.parent) : json(nullptr)},
           {"origin", b.origin},
           {"ends", b.ends},
           {"strides", b.strides},
-          {key::points, std::move(points)}};
+          {sweep_key::points, std::move(points)}};
 }
 
 json bifurcation_json(const analysis::Bifurcation& f) {
-  return {{key::kind, analysis::to_string(f.kind)},
-          {key::slope, f.slope},
-          {key::period_before, f.period_before},
-          {key::period_after, f.period_after > 0 ? json(f.period_after) : json(nullptr)},
+  return {{sweep_key::kind, analysis::to_string(f.kind)},
+          {sweep_key::slope, f.slope},
+          {sweep_key::period_before, f.period_before},
+          {sweep_key::period_after, f.period_after > 0 ? json(f.period_after) : json(nullptr)},
           {"slope_bracket", f.slope_bracket},
           {"multiplier", json_complex({f.multiplier}).at(0)},
           {"branch", f.branch},
-          {key::fixed_point, json_vector(f.point.x)},
-          {key::step_periods, json_numbers(f.point.step_periods)}};
+          {sweep_key::fixed_point, json_vector(f.point.x)},
+          {sweep_key::step_periods, json_numbers(f.point.step_periods)}};
 }
 
 json brute_force_json(const analysis::BruteForceDiagram& d, const analysis::BruteForceSettings& s) {
   json samples = json::array();
   for (const auto& a : d.samples)
-    samples.push_back({{key::slope, a.slope},
-                       {key::period, a.period > 0 ? json(a.period) : json(nullptr)},
-                       {key::sections, states_json(a.sections)},
-                       {key::step_periods, json_numbers(a.step_periods)}});
+    samples.push_back({{sweep_key::slope, a.slope},
+                       {sweep_key::period, a.period > 0 ? json(a.period) : json(nullptr)},
+                       {sweep_key::sections, states_json(a.sections)},
+                       {sweep_key::step_periods, json_numbers(a.step_periods)}});
   return {{"transient_steps", s.transient_steps},
-          {key::kept_steps, s.kept_steps},
-          {key::fell_at, d.fell_at ? json(*d.fell_at) : json(nullptr)},
+          {sweep_key::kept_steps, s.kept_steps},
+          {sweep_key::fell_at, d.fell_at ? json(*d.fell_at) : json(nullptr)},
           {"failure", d.fell_at ? json(d.failure) : json(nullptr)},
           {"strides", d.strides},
-          {key::samples, std::move(samples)}};
+          {sweep_key::samples, std::move(samples)}};
 }
 
 // "period 1 at 0.009..0.01505; not settled at 0.0151; period 2 at ..." from the brute-force samples.
@@ -121,12 +121,12 @@ json sweep_json(const analysis::SweepResult& r, const analysis::SweepSettings& s
   j["source"] = context.source;
   j["slopes"] = context.slopes;
   j["settings"] = sweep_settings_json(settings);
-  j[key::section_coordinates] = context.coordinates;
-  j[key::branches] = json::array();
-  for (std::size_t i = 0; i < r.branches.size(); ++i) j[key::branches].push_back(branch_json(r.branches[i], i));
-  j[key::bifurcations] = json::array();
-  for (const auto& f : r.bifurcations) j[key::bifurcations].push_back(bifurcation_json(f));
-  j[key::brute_force] = r.brute_force ? brute_force_json(*r.brute_force, settings.brute) : json(nullptr);
+  j[sweep_key::section_coordinates] = context.coordinates;
+  j[sweep_key::branches] = json::array();
+  for (std::size_t i = 0; i < r.branches.size(); ++i) j[sweep_key::branches].push_back(branch_json(r.branches[i], i));
+  j[sweep_key::bifurcations] = json::array();
+  for (const auto& f : r.bifurcations) j[sweep_key::bifurcations].push_back(bifurcation_json(f));
+  j[sweep_key::brute_force] = r.brute_force ? brute_force_json(*r.brute_force, settings.brute) : json(nullptr);
   j["warnings"] = context.warnings;
   j["notes"] = r.notes;
   j["strides"] = r.strides;

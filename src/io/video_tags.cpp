@@ -9,7 +9,7 @@ namespace pdw::io {
 namespace {
 
 // Ten significant digits: enough to tell walkers apart, short enough to read in a player.
-std::string number(double v) { return significant_text(v, 10); }
+std::string tag_number(double v) { return significant_text(v, 10); }
 
 }  // namespace
 
@@ -21,22 +21,22 @@ std::vector<std::pair<std::string, std::string>> video_tags(const std::string& w
   std::ostringstream genes;
   const auto values = to_array(w.genes);
   for (std::size_t i = 0; i < gene_count; ++i) {
-    genes << (i ? " " : "") << gene_table[i].name << "=" << number(values[i]);
-    tag("pdw_gene_" + std::string(gene_table[i].name), number(values[i]));
+    genes << (i ? " " : "") << gene_table[i].name << "=" << tag_number(values[i]);
+    tag("pdw_gene_" + std::string(gene_table[i].name), tag_number(values[i]));
   }
-  tag("pdw_slope", number(w.slope));
-  tag("pdw_gravity", number(w.gravity));
-  tag("pdw_initial_push", number(w.options.initial_push));
+  tag("pdw_slope", tag_number(w.slope));
+  tag("pdw_gravity", tag_number(w.gravity));
+  tag("pdw_initial_push", tag_number(w.options.initial_push));
   tag("pdw_stance_knee_latch", w.options.stance_knee_latch ? "true" : "false");
   tag("pdw_outcome", std::string(to_string(r.outcome)));
   tag("pdw_steps", std::to_string(r.steps));
-  tag("pdw_distance", number(r.distance));
-  tag("pdw_sim_time", number(r.sim_time));
+  tag("pdw_distance", tag_number(r.distance));
+  tag("pdw_sim_time", tag_number(r.sim_time));
   tag("pdw_render", render);
   std::ostringstream comment;
-  comment << "pdw walker " << walker_path << ": " << genes.str() << " slope=" << number(w.slope)
-          << "; gait: " << to_string(r.outcome) << ", " << r.steps << " steps, distance " << number(r.distance)
-          << " in " << number(r.sim_time) << " time units" << (r.reason.empty() ? "" : " (" + r.reason + ")");
+  comment << "pdw walker " << walker_path << ": " << genes.str() << " slope=" << tag_number(w.slope)
+          << "; gait: " << to_string(r.outcome) << ", " << r.steps << " steps, distance " << tag_number(r.distance)
+          << " in " << tag_number(r.sim_time) << " time units" << (r.reason.empty() ? "" : " (" + r.reason + ")");
   tag("comment", comment.str());
   return tags;
 }

@@ -1,26 +1,18 @@
 #include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
-#include <fstream>
-#include <sstream>
+#include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
-
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
   const pdw_test::TestFolder dir;
   const auto path = dir / "sub" / "a.txt";
   write_file_atomically(path, "first");
   write_file_atomically(path, "second");
-  EXPECT_EQ(read(path), "second");
+  EXPECT_EQ(pdw_test::file_text(path), "second");
   EXPECT_FALSE(std::filesystem::exists(temporary_path_for(path)));
 }
 

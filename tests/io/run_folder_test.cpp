@@ -4,24 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "io/ga_checkpoint.hpp"
 #include "io/walker_file.hpp"
+#include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 ga::GaState small_state(std::size_t generation) {
   ga::GaState s;
@@ -44,8 +36,8 @@ TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsAppended) {
   folder.save_generation("slope-0.1", small_state(0), 0.5);
   folder.save_generation("slope-0.1", small_state(1), 0.25);
   folder.save_generation("slope-0.1", small_state(1), std::nullopt);  // a resume: no timing row
-  EXPECT_EQ(read(dir / "slope-0.1" / "timing.csv"), "generation,wall_seconds\n0,0.5\n1,0.25\n");
-  EXPECT_EQ(read(dir / "slope-0.1" / "evolution.csv").substr(0, 10), "generation");
+  EXPECT_EQ(pdw_test::file_text(dir / "slope-0.1" / "timing.csv"), "generation,wall_seconds\n0,0.5\n1,0.25\n");
+  EXPECT_EQ(pdw_test::file_text(dir / "slope-0.1" / "evolution.csv").substr(0, 10), "generation");
   EXPECT_EQ(folder.load_checkpoint("slope-0.1")->generation, 1u);
   EXPECT_FALSE(folder.load_checkpoint(""));
   EXPECT_EQ(folder.checkpoint_name("slope-0.1"), (dir / "slope-0.1" / "checkpoint.json").string());
@@ -75,9 +67,9 @@ TEST(RunFolder, TheWinnersReportSaysHowItWasChosenAndPromotingCopiesIt) {
   EXPECT_FALSE(best.report.contains("refined"));
   EXPECT_EQ(best.report["robustness"]["variants"][0]["variant"], "nominal");
   EXPECT_EQ(best.report["robustness"]["required_steps"], config.robustness.required_steps);
-  EXPECT_EQ(read(dir / "slope-0.1" / "population.json"), "[\n {\n  \"fitness\": 1.5,\n  \"genes\": [\n   0.5,\n   0.25\n  ]\n }\n]\n");
+  EXPECT_EQ(pdw_test::file_text(dir / "slope-0.1" / "population.json"), "[\n {\n  \"fitness\": 1.5,\n  \"genes\": [\n   0.5,\n   0.25\n  ]\n }\n]\n");
   folder.promote_winner("slope-0.1");
-  EXPECT_EQ(read(dir / "best.json"), read(dir / "slope-0.1" / "best.json"));
+  EXPECT_EQ(pdw_test::file_text(dir / "best.json"), pdw_test::file_text(dir / "slope-0.1" / "best.json"));
 }
 
 TEST(RunFolder, CurriculumRowsAreRewrittenWhole) {
@@ -85,7 +77,7 @@ TEST(RunFolder, CurriculumRowsAreRewrittenWhole) {
   const fs::path& dir = scratch.path();
   RunFolder folder(dir);
   folder.save_curriculum({{0.1, 0.6, 0.3, 0, 100, true}, {0.1974, 0.0, 0.30000001, 12, 3, false}});
-  EXPECT_EQ(read(dir / "curriculum.csv"),
+  EXPECT_EQ(pdw_test::file_text(dir / "curriculum.csv"),
             "slope,push_max,theta_max,generations,best_steps,reached\n0.1,0.6,0.3,0,100,1\n0.1974,0,0.3,12,3,0\n");
 }
 
