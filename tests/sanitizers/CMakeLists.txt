@@ -1,10 +1,11 @@
 # The suite's run of the core libraries under AddressSanitizer + UndefinedBehaviorSanitizer: a build
-# of its own (BUILD/sanitize-core) of the libraries that need neither ODE nor the renderer, their
-# tests and the file parsers' fuzz short runs (`scripts/sanitize address --core`), so `ctest`
-# catches memory errors and undefined behaviour there.  Off by default: its cold build and -O0 tests
-# cost about 15 CPU-minutes, which would take CI past its 20-minute budget (docs/reliability.md).
-# The whole suite sanitized is `scripts/sanitize address`.  Not inside a sanitizer build itself.
-option(PDW_SANITIZER_TESTS "Add the test that builds and runs the core libraries' tests under ASan+UBSan" OFF)
+# of its own (BUILD/sanitize-core, -O0, a unity build) of the libraries that need neither ODE nor
+# the renderer, the tests of core, model, ga and io and the file parsers' fuzz short runs
+# (`scripts/sanitize address --core`), so `ctest` and CI catch memory errors and undefined
+# behaviour in every file reader and writer.  Cold it costs about 5 CPU-minutes, 2.5 minutes of
+# wall on two free cores (docs/reliability.md).  The whole suite sanitized is `scripts/sanitize
+# address`.  Not inside a sanitizer build itself.
+option(PDW_SANITIZER_TESTS "Add the test that builds and runs the core libraries' tests under ASan+UBSan" ON)
 if(PDW_SANITIZE OR NOT PDW_SANITIZER_TESTS)
   return()
 endif()
