@@ -1,5 +1,6 @@
 #include "analysis/stride_map.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace pdw::analysis {
@@ -27,6 +28,23 @@ StrideOutcome iterate_stride(const StrideMap& map, const Eigen::VectorXd& sectio
     total.energy_lost += one.energy_lost;
   }
   return total;
+}
+
+std::vector<Eigen::VectorXd> orbit_points(const StrideMap& map, const Eigen::VectorXd& x, int k) {
+  std::vector<Eigen::VectorXd> points{x};
+  while (static_cast<int>(points.size()) < k) {
+    const StrideOutcome next = map(points.back());
+    if (!next.ok) break;
+    points.push_back(next.next);
+  }
+  return points;
+}
+
+double distance_to_nearest(const Eigen::VectorXd& x, const std::vector<Eigen::VectorXd>& points) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : points)
+    if (p.size() == x.size()) best = std::min(best, (x - p).cwiseAbs().maxCoeff());
+  return best;
 }
 
 }  // namespace pdw::analysis

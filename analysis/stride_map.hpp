@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace pdw::analysis {
 
@@ -44,5 +45,12 @@ using StrideMap = std::function<StrideOutcome(const Eigen::VectorXd& section)>;
 // Jacobians chained (J_k ... J_1) when every step has one.  Fails at the first failing step,
 // saying which.
 StrideOutcome iterate_stride(const StrideMap& map, const Eigen::VectorXd& section, int k);
+
+// The section states of a period-k orbit: x and its k − 1 images (fewer when a stride fails).
+std::vector<Eigen::VectorXd> orbit_points(const StrideMap& map, const Eigen::VectorXd& x, int k);
+
+// |x − p|_inf to the nearest of `points`, so that two walks of one cycle that stop at different
+// phases compare; infinity when none has x's dimension.
+double distance_to_nearest(const Eigen::VectorXd& x, const std::vector<Eigen::VectorXd>& points);
 
 }  // namespace pdw::analysis

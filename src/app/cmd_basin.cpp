@@ -41,7 +41,7 @@ void run(Options o) {
   }
   if (!o.out.empty()) {
     namespace file = pdw::io::schema::file;
-    pdw::io::write_basin_files(o.out, b, s, {{"walker_file", o.walker.file}, {"theta", o.theta}, {"push", o.push}, {"dt", s.sim.dt}});
+    pdw::io::write_basin_files(o.out, b, s, {{"walker_file", o.walker.file}, {"theta", o.theta}, {"push", o.push}, {"dt", s.sim.dt}, {"coulomb_friction", s.sim.coulomb_friction}});
     std::cerr << "pdw basin: wrote " << o.out << "/" << file::basin_csv << ", " << file::basin_json << "\n";
   }
   std::cout << "pdw basin: " << o.walker.file << " (" << o.model << "): " << pdw::io::basin_summary(b) << "\n";
@@ -58,7 +58,7 @@ void add(CLI::App& app) {
   add_setting_flag(*cmd, "--steps", o->settings.steps, integer_setting(1, 100000, "steps", "Strides walked from each start"));
   add_setting_flag(*cmd, "--tolerance", o->settings.tolerance,
                    pdw::app::number_setting(1e-15, 1, "section units", "Distance to the orbit that counts as converged"));
-  pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::dt_flag);
+  pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::dt_flag | pdw::app::coulomb_friction_flag);
   add_setting_flag(*cmd, "--threads", o->settings.threads, pdw::app::field_setting("ga.threads", "Threads (0 = all cores)"));
   cmd->add_option("--out", o->out, "Folder for basin.csv and basin.json");
   cmd->callback([o] { run(*o); });

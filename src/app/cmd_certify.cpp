@@ -36,6 +36,7 @@ void add(CLI::App& app) {
   cmd->add_option("--out", o->out, "Folder for certificate.json (default: none, the lines on stdout only)");
   pdw::app::add_setting_flag(*cmd, "--steps", o->settings.steps,
                              pdw::app::integer_setting(16, 100000, "steps", "Heel strikes of each free walk analysed"));
+  pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::coulomb_friction_flag);
   cmd->callback([o] { run(*o); });
 }
 

@@ -73,8 +73,7 @@ BasinCell cell(const Walker& walker, const Basin& basin, const BasinSettings& s,
     c.failure = series.failure;
     return c;
   }
-  c.distance = std::numeric_limits<double>::infinity();
-  for (const auto& p : basin.orbit) c.distance = std::min(c.distance, (series.sections.back() - p).cwiseAbs().maxCoeff());
+  c.distance = analysis::distance_to_nearest(series.sections.back(), basin.orbit);
   c.outcome = c.distance <= s.tolerance ? BasinOutcome::converged : BasinOutcome::other_gait;
   return c;
 }

@@ -72,21 +72,6 @@ ExactWalk exact_walk(const Walker& walker, int steps) {
   return w;
 }
 
-// |x − p|_inf to the nearest of the exact orbit's k points (the two walks may stop at different
-// phases of the same cycle).
-double distance_to_orbit(const Eigen::VectorXd& x, const analysis::FixedPointResult& orbit, int k,
-                         const analysis::StrideMap& map) {
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd p = orbit.fixed_point;
-  for (int i = 0; i < k; ++i) {
-    if (p.size() == x.size()) best = std::min(best, (x - p).cwiseAbs().maxCoeff());
-    const analysis::StrideOutcome next = map(p);
-    if (!next.ok) break;
-    p = next.next;
-  }
-  return best;
-}
-
 void validate(const CertifySettings& s) {
   auto bad = [](const std::string& field, double v, const std::string& expected) {
     throw std::invalid_argument("certify settings: " + field + " = " + significant_text(v, 6) + ", expected " + expected);
@@ -134,7 +119,8 @@ Certificate certify_walker(const Walker& walker, const CertifySettings& settings
                         "max |λ| exact " + num(c.exact_max_multiplier) + ", ODE " + num(c.max_multiplier) + ", difference " +
                             num(dl) + " (tolerance " + num(settings.multiplier_tolerance) + ")"});
     if (orbit_found(ode) && orbit_found(e) && e.orbit_period == ode.orbit_period)
-      c.fixed_point_distance = distance_to_orbit(ode.fixed_point->fixed_point, *e.fixed_point, e.orbit_period, exact.map);
+      c.fixed_point_distance = analysis::distance_to_nearest(
+          ode.fixed_point->fixed_point, analysis::orbit_points(exact.map, e.fixed_point->fixed_point, e.orbit_period));
     c.checks.push_back({"exact_fixed_point", c.fixed_point_distance <= settings.fixed_point_tolerance,
                         "|x*ODE - x*exact| " + num(c.fixed_point_distance) + " (tolerance " +
                             num(settings.fixed_point_tolerance) + (std::isnan(c.fixed_point_distance) ? "; no common orbit)" : ")")});

@@ -103,8 +103,9 @@ std::vector<ConfigField> make_config_fields() {
                          "hold the stance knee straight from its knee strike to the other heel strike"));
   f.push_back({"walker.fitness",
                {SettingType::choice, 0, 0, 0, 0, {"paper", "stability"}, "",
-                "paper: equation 2 on the ODE walk; stability: the gait's period-1 orbit in the exact model "
-                "(found, max |multiplier|, stable margin up the slope; docs/evolve.md)"},
+                "paper: equation 2 on the ODE walk; stability: the gait's period-1 orbit in the exact model, "
+                "counted once the ODE walker walks onto it (found, max |multiplier|, stable margin up the slope; "
+                "docs/evolve.md)"},
                std::string("paper"),
                [](const C& c) -> SettingValue {
                  return std::string(c.problem.fitness == FitnessMode::stability ? "stability" : "paper");
@@ -199,8 +200,15 @@ std::vector<ConfigField> make_config_fields() {
   f.push_back(integer<C>("robustness.candidates", [](auto& c) -> auto& { return c.robustness_candidates; }, 1, 1000, 5, "",
                          "the best this many distinct genomes are checked, fittest first"));
   // [stability]
+  f.push_back(integer<C>("stability.ode_steps", [](auto& c) -> auto& { return c.problem.stability.ode_steps; }, 1, 100000,
+                         100, "steps", "the ODE walk from the start the score's orbit terms need complete (at sim's settings)"));
   f.push_back(integer<C>("stability.walk_steps", [](auto& c) -> auto& { return c.problem.stability.walk_steps; }, 1, 100000,
                          40, "steps", "the exact model's walk from the start (walker.fitness = \"stability\")"));
+  f.push_back(number<C>("stability.orbit_tolerance", [](auto& c) -> auto& { return c.problem.stability.orbit_tolerance; }, 1e-9,
+                        10, 0.05, "section units",
+                        "the ODE and exact orbits, and the ODE walk's end and its orbit, this close (nearest phase, max-norm)"));
+  f.push_back(number<C>("stability.multiplier_tolerance", [](auto& c) -> auto& { return c.problem.stability.multiplier_tolerance; },
+                        1e-9, 10, 0.15, "", "the ODE and exact orbits' max |multiplier| this close"));
   f.push_back(number<C>("stability.margin_step", [](auto& c) -> auto& { return c.problem.stability.margin_step; }, 1e-6, 0.5,
                         0.01, "rad", "slope step of the orbit's continuation up the slope"));
   f.push_back(integer<C>("stability.margin_steps", [](auto& c) -> auto& { return c.problem.stability.margin_steps; }, 0, 1000,
@@ -258,8 +266,9 @@ const std::vector<ConfigSection>& config_sections() {
        "A walker counts when it also walks with perturbed genes and slope, and at a second time step\n"
        "(docs/evolve.md)."},
       {"stability",
-       "Beyond the paper, with walker.fitness = \"stability\": score = steps/walk_steps + (orbit found: 1\n"
-       "+ 2*max(0, 1 - max|multiplier|) + stable margin / (margin_step*margin_steps)), in the exact model."},
+       "Beyond the paper, with walker.fitness = \"stability\": score = ODE steps/ode_steps + (all walked: exact\n"
+       "steps/walk_steps) + (all walked: the same orbit in both models: 1 + 2*max(0, 1 - max|multiplier|) +\n"
+       "stable margin / (margin_step*margin_steps)); needs certify.required (docs/evolve.md)."},
       {"certify",
        "Beyond the paper: the winner of each phase (the run, each curriculum step, the final step) counts\n"
        "only when its gait is certified (docs/certify.md); pdw run certifies its walker either way."}};
@@ -321,6 +330,9 @@ void validate(const ExperimentConfig& c) {
                                                  std::to_string(cur.slopes.size()) + ")");
   if (!cur.push_max.empty() && !c.problem.evolve_push)
     fail("curriculum.push_max", "needs walker.evolve_push = true (it bounds the evolved push)");
+  if (c.problem.fitness == FitnessMode::stability && !c.certify.required)
+    fail("walker.fitness", "= \"stability\" needs certify.required = true: the score's multipliers are the exact "
+                           "model's, and a winner counts only once the ODE walker's agree (docs/evolve.md)");
   try {
     ga::validate(c.ga);
   } catch (const std::invalid_argument& e) {

@@ -6,7 +6,10 @@
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
+#include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
+#include "evolve/walker_analysis.hpp"
+#include "evolve/walker_stride_map.hpp"
 #include "kneed/from_genes.hpp"
 
 namespace pdw::evolve {
@@ -19,10 +22,10 @@ struct Orbit {
   std::string failure;
 };
 
-Orbit orbit_of(const KneedWalker& walker, const Eigen::VectorXd& guess, int k) {
-  const analysis::AnalysisSettings settings;  // the exact model's: clean strides
-  const analysis::StrideMap map = kneed_section_map(walker), jacobian = kneed_section_jacobian(walker);
-  const analysis::FixedPointResult r = analysis::find_fixed_point(map, guess, k, settings, &jacobian);
+// Newton on P^k from `guess` and the orbit's multipliers; `differentiated` as find_fixed_point's.
+Orbit orbit_of(const analysis::StrideMap& map, const Eigen::VectorXd& guess, int k, const analysis::AnalysisSettings& settings,
+               const analysis::StrideMap* differentiated = nullptr) {
+  const analysis::FixedPointResult r = analysis::find_fixed_point(map, guess, k, settings, differentiated);
   Orbit o;
   if (!r.converged) {
     o.failure = "no period-" + std::to_string(k) + " orbit: " + r.failure;
@@ -36,10 +39,43 @@ Orbit orbit_of(const KneedWalker& walker, const Eigen::VectorXd& guess, int k) {
   return {true, r.fixed_point, m.max_modulus, ""};
 }
 
+// The exact model's orbit, with its exact Jacobian and the analyser's clean-stride settings.
+Orbit exact_orbit_of(const KneedWalker& walker, const Eigen::VectorXd& guess, int k) {
+  const analysis::StrideMap map = kneed_section_map(walker), jacobian = kneed_section_jacobian(walker);
+  return orbit_of(map, guess, k, analysis::AnalysisSettings{}, &jacobian);
+}
+
+// The GaitSeries' word for how a walk ended, as the simulation's outcome.
+Outcome outcome_of(const analysis::GaitSeries& walk) {
+  if (!walk.fell) return Outcome::walking;
+  for (Outcome o : {Outcome::stalled, Outcome::blew_up, Outcome::ode_error})
+    if (walk.ended == to_string(o)) return o;
+  return Outcome::fell;
+}
+
+std::string walk_failure(const char* model, const analysis::GaitSeries& walk) {
+  return std::string(model) + " walk from the start ended after " + std::to_string(walk.steps()) + " steps (" +
+         walk.failure + ")";
+}
+
 }  // namespace
 
-StabilityScore stability_score(const Walker& walker, const StabilitySettings& settings) {
+StabilityScore stability_score(const Walker& walker, const SimSettings& sim, const StabilitySettings& settings) {
   StabilityScore s;
+  // Rung 1: the ODE walker walks from its start.
+  const analysis::GaitSeries ode = walker_gait_series(walker, sim, settings.ode_steps);
+  s.ode_steps = ode.steps();
+  s.ode_outcome = outcome_of(ode);
+  for (int i = 0; i < ode.steps(); ++i) {
+    s.ode_time += ode.step_periods[i];
+    if (std::isfinite(ode.step_lengths[i])) s.ode_distance += ode.step_lengths[i];
+  }
+  s.fitness = static_cast<double>(s.ode_steps) / settings.ode_steps;
+  if (ode.fell) {
+    s.failure = walk_failure("the ODE", ode);
+    return s;
+  }
+  // Rung 2: the exact model walks from the same start.
   KneedWalker k;
   try {
     k = {kneed::mechanism_from_walker(walker), {kneed::initial_state(walker), false}, {}};
@@ -49,40 +85,61 @@ StabilityScore stability_score(const Walker& walker, const StabilitySettings& se
   }
   const analysis::GaitSeries walk = kneed_gait_series(k, settings.walk_steps);
   s.steps = walk.steps();
-  for (int i = 0; i < walk.steps(); ++i) {
-    s.time += walk.step_periods[i];
-    if (std::isfinite(walk.step_lengths[i])) s.distance += walk.step_lengths[i];
+  s.fitness += static_cast<double>(s.steps) / settings.walk_steps;
+  if (walk.fell) {
+    s.failure = walk_failure("the exact model's", walk);
+    return s;
   }
-  s.fitness = static_cast<double>(s.steps) / settings.walk_steps;
-  if (walk.fell) s.failure = walk.failure;
-  if (walk.sections.empty()) return s;
-  // Newton from where the walk got to: period 1, else period 2.
-  Orbit orbit;
-  for (int period : {1, 2}) {
-    orbit = orbit_of(k, walk.sections.back(), period);
-    if (orbit.found) {
-      s.period = period;
+  // Rung 3: the exact model's orbit from where its walk got to (period 1, else period 2), the ODE
+  // walker's of the same period from where its walk got to, and the two the same.
+  Orbit exact;
+  int period = 0;
+  for (int k_try : {1, 2}) {
+    exact = exact_orbit_of(k, walk.sections.back(), k_try);
+    if (exact.found) {
+      period = k_try;
       break;
     }
   }
-  if (!orbit.found) {
-    if (s.failure.empty()) s.failure = orbit.failure;
+  if (!exact.found) {
+    s.failure = "the exact model has " + exact.failure;
     return s;
   }
-  s.max_multiplier = orbit.max_multiplier;
+  s.exact_max_multiplier = exact.max_multiplier;
+  const analysis::StrideMap ode_map = walker_stride_map(walker, sim);
+  const Orbit on_ode = orbit_of(ode_map, ode.sections.back(), period, walker_analysis_settings());
+  if (!on_ode.found) {
+    s.failure = "the ODE walker has " + on_ode.failure;
+    return s;
+  }
+  s.ode_max_multiplier = on_ode.max_multiplier;
+  s.end_distance = analysis::distance_to_nearest(ode.sections.back(), analysis::orbit_points(ode_map, on_ode.x, period));
+  s.orbit_distance = analysis::distance_to_nearest(on_ode.x, analysis::orbit_points(kneed_section_map(k), exact.x, period));
+  const double multiplier_difference = std::fabs(s.ode_max_multiplier - s.exact_max_multiplier);
+  if (!(s.end_distance <= settings.orbit_tolerance && s.orbit_distance <= settings.orbit_tolerance &&
+        multiplier_difference <= settings.multiplier_tolerance)) {
+    s.failure = "the two models walk different gaits: period-" + std::to_string(period) + " orbits " +
+                significant_text(s.orbit_distance, 3) + " apart, the ODE walk ends " + significant_text(s.end_distance, 3) +
+                " from its own (tolerance " + significant_text(settings.orbit_tolerance, 3) + "), max |λ| ODE " +
+                significant_text(s.ode_max_multiplier, 3) + ", exact " + significant_text(s.exact_max_multiplier, 3) +
+                " (tolerance " + significant_text(settings.multiplier_tolerance, 3) + ")";
+    return s;
+  }
+  s.period = period;
+  s.max_multiplier = std::max(s.ode_max_multiplier, s.exact_max_multiplier);
   s.fitness += 1.0 + 2.0 * std::max(0.0, 1.0 - s.max_multiplier);
-  // Up the slope along the branch, each orbit Newton's guess for the next, while it stays stable.
+  // Rung 4: up the slope along the branch, each orbit Newton's guess for the next, while it stays stable.
   if (s.max_multiplier < 1.0) {
     KneedWalker up = k;
-    Eigen::VectorXd x = orbit.x;
+    Eigen::VectorXd x = exact.x;
     for (int i = 1; i <= settings.margin_steps; ++i) {
       up.mechanism.slope = k.mechanism.slope + i * settings.margin_step;
-      const Orbit next = orbit_of(up, x, s.period);
+      const Orbit next = exact_orbit_of(up, x, s.period);
       if (!next.found || !(next.max_multiplier < 1.0)) break;
       x = next.x;
       s.stable_margin = i * settings.margin_step;
     }
-    s.fitness += s.stable_margin / (settings.margin_step * settings.margin_steps);
+    if (settings.margin_steps > 0) s.fitness += s.stable_margin / (settings.margin_step * settings.margin_steps);
   }
   return s;
 }

@@ -1,41 +1,65 @@
 #pragma once
 // Beyond the paper: a genome scored by its gait's stability instead of the distance it walks
-// (walker.fitness = "stability").  In the exact planar model (src/kneed, exact Jacobians, no
-// integration noise): the walk from the walker's own start (equation 1's, from rest or pushed),
-// the period-1 orbit Newton finds from that walk's last section (the period-2 orbit when there is
-// no period-1 one), its largest free Floquet multiplier, and how far up the slope the orbit's
-// branch stays stable (continued in steps of margin_step).  The score rises with each:
-//   steps / walk_steps                             in [0, 1]   walks from its start
-//   + 1                                            an orbit was found
-//   + 2 · max(0, 1 − max|λ|)                       in [0, 2]   the orbit is stable, the more the better
-//   + stable slope margin / (margin_step · margin_steps)   in [0, 1]   only while stable at the slope
-// so a walker that walks but has no orbit scores below one with an unstable orbit, which scores
-// below any stable one.
+// (walker.fitness = "stability").  A stable orbit counts only for a walker that walks onto it from
+// its own start (equation 1's, from rest or pushed) in the model that certifies it, so the score
+// climbs a ladder, each rung only once the one below is complete:
+//   ODE steps / ode_steps                          in [0, 1]   the ODE walker (the evaluations'
+//                                                              sim settings) walks from its start
+//   + exact steps / walk_steps                     in [0, 1]   the exact planar model (src/kneed,
+//                                                              exact Jacobians) walks from its start
+//   + 1                                            the same orbit in both models: Newton finds the
+//                                                  exact model's period-1 orbit (else period 2) from
+//                                                  that walk's last section and the ODE walker's
+//                                                  orbit of that period from its walk's last
+//                                                  section; the ODE walk ended on its orbit, the two
+//                                                  orbits lie within orbit_tolerance (nearest
+//                                                  phase) and their max |λ| within
+//                                                  multiplier_tolerance (the certificate's checks)
+//   + 2 · max(0, 1 − max|λ|)                       in [0, 2]   the orbit is stable, the more the
+//                                                  better; max|λ| the larger of the two models'
+//   + stable slope margin / (margin_step · margin_steps)   in [0, 1]   how far up the slope the
+//                                                  exact orbit's branch stays stable (0 when unstable)
+// A walker that falls in ODE scores below one whatever its exact model does; one whose two models
+// walk different gaits scores two, below any orbit.  The winner is still certified (certify.hpp:
+// at dt 0.001, dt/2 and fd-step x10), so walker.fitness = "stability" needs certify.required.
 
 #include <limits>
 #include <string>
 
 #include "model/walker.hpp"
+#include "sim/simulate.hpp"
 
 namespace pdw::evolve {
 
 struct StabilitySettings {
-  int walk_steps = 40;        // the exact model's walk from the start
-  double margin_step = 0.01;  // [rad] slope step of the branch continuation
-  int margin_steps = 4;       // steps looked at up the slope (the margin is capped at their sum)
+  int ode_steps = 100;           // the ODE walk from the start (as the robustness check's required steps)
+  int walk_steps = 40;           // the exact model's walk from the start
+  double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf and |ODE walk's end − x*ODE|_inf (the certificate's tolerance)
+  double multiplier_tolerance = 0.15;  // | max|λ|_ODE − max|λ|_exact | (the certificate's)
+  double margin_step = 0.01;     // [rad] slope step of the branch continuation
+  int margin_steps = 4;          // steps looked at up the slope (the margin is capped at their sum)
 };
 
 struct StabilityScore {
-  int steps = 0;               // strides of the walk from the start
-  double time = 0.0;           // its duration [time units]
-  double distance = 0.0;       // summed step lengths
-  int period = 0;              // of the orbit found (1 or 2), 0 = none
-  double max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  // The ODE walk from the start.
+  int ode_steps = 0;
+  double ode_time = 0.0;       // its duration [time units]
+  double ode_distance = 0.0;   // summed step lengths
+  Outcome ode_outcome = Outcome::walking;  // walking: it completed ode_steps
+  // The exact model's walk from the start (run only when the ODE walk completed).
+  int steps = 0;
+  int period = 0;              // of the orbit both models walk (1 or 2), 0 = none
+  double end_distance = std::numeric_limits<double>::quiet_NaN();    // the ODE walk's end to its orbit
+  double orbit_distance = std::numeric_limits<double>::quiet_NaN();  // the ODE orbit to the exact one
+  double ode_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  double exact_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  double max_multiplier = std::numeric_limits<double>::quiet_NaN();  // the larger of the two, scored
   double stable_margin = 0.0;  // [rad] up the slope the branch stays stable (0 when unstable at the slope)
   double fitness = 0.0;
-  std::string failure;         // why the walk ended early or no orbit was found ("" otherwise)
+  std::string failure;         // the rung where the ladder stopped, and why ("" at the top)
 };
 
-StabilityScore stability_score(const Walker& walker, const StabilitySettings& settings = {});
+// `sim`: the ODE walker's settings (dt, friction, ...); its step and time limits are not used.
+StabilityScore stability_score(const Walker& walker, const SimSettings& sim, const StabilitySettings& settings = {});
 
 }  // namespace pdw::evolve

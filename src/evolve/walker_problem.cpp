@@ -73,19 +73,20 @@ FitnessMode parse_fitness_mode(const std::string& name) {
 
 namespace {
 
-// The stability score at each slope offset: fitness their mean, the walk reported the shortest.
+// The stability score at each slope offset: fitness their mean, the ODE walk reported the shortest.
 ga::Evaluation evaluate_stability(Walker w, const WalkerProblemSettings& settings) {
   ga::Evaluation e;
   double sum = 0.0;
   std::optional<StabilityScore> reported;
   for (double offset : settings.slope_offsets) {
     w.slope = settings.slope + offset;
-    const StabilityScore s = stability_score(w, settings.stability);
+    const StabilityScore s = stability_score(w, settings.sim, settings.stability);
     sum += s.fitness;
-    if (!reported || s.steps < reported->steps) reported = s;
+    if (!reported || s.ode_steps < reported->ode_steps) reported = s;
   }
-  e.metrics = WalkerMetrics{static_cast<double>(reported->steps), reported->distance, reported->time}.values();
-  e.outcome = static_cast<int>(reported->steps >= settings.stability.walk_steps ? Outcome::walking : Outcome::fell);
+  e.metrics = WalkerMetrics{static_cast<double>(reported->ode_steps), reported->ode_distance, reported->ode_time}.values();
+  e.outcome = static_cast<int>(reported->ode_outcome);
+  e.failed = reported->ode_outcome == Outcome::blew_up || reported->ode_outcome == Outcome::ode_error;
   e.fitness = sum / static_cast<double>(settings.slope_offsets.size());
   return e;
 }

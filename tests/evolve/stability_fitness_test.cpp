@@ -1,14 +1,21 @@
-// The stability score in the exact model: a period-1 walker gets its orbit's multiplier and a
-// stable margin up the slope, and the score the formula in stability_fitness.hpp gives; a walker
-// that falls at once scores below one; the walker problem in stability mode scores genomes so.
+// The stability score's ladder (stability_fitness.hpp): a period-1 walker that walks onto its orbit
+// in both models gets the orbit's multiplier and a stable margin up the slope, and the score the
+// formula gives; a walker that falls in ODE from its start scores its ODE steps only, even where
+// the exact model has a stable orbit near where it got to; a walker whose ODE walk settles on
+// another gait than the exact model's earns no orbit; the walker problem in stability mode scores
+// genomes so, with the ODE walk as its metrics.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
+#include "analysis/fixed_point.hpp"
+#include "analysis/floquet.hpp"
+#include "evolve/kneed_walk.hpp"
 #include "evolve/stability_fitness.hpp"
 #include "evolve/walker_problem.hpp"
 #include "io/walker_file.hpp"
+#include "kneed/from_genes.hpp"
 
 namespace pdw::evolve {
 namespace {
@@ -17,25 +24,82 @@ Walker shipped(const std::string& name) {
   return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json", true).walker;
 }
 
-TEST(StabilityFitness, APeriodOneWalkerScoresItsOrbitAndItsStableMargin) {
-  const StabilitySettings settings;
-  const StabilityScore s = stability_score(shipped("slope0.05-push"), settings);
-  EXPECT_EQ(s.steps, settings.walk_steps) << s.failure;
-  EXPECT_EQ(s.period, 1);
-  EXPECT_NEAR(s.max_multiplier, 0.4224, 1e-3);  // the exact model's, as pdw analyse --model kneed gives it
-  EXPECT_GE(s.stable_margin, 0.0);
-  EXPECT_LE(s.stable_margin, settings.margin_step * settings.margin_steps + 1e-12);
-  EXPECT_DOUBLE_EQ(s.fitness, 1.0 + 1.0 + 2.0 * (1.0 - s.max_multiplier) +
-                                  s.stable_margin / (settings.margin_step * settings.margin_steps));
-  EXPECT_GT(s.distance, 0.0);
+// The GA evaluations' step, with the feet's friction as the score's test needs it.
+SimSettings evaluation_sim(double coulomb_friction) {
+  SimSettings sim;
+  sim.dt = 0.005;
+  sim.coulomb_friction = coulomb_friction;
+  return sim;
 }
 
-TEST(StabilityFitness, AWalkerThatFallsAtOnceScoresBelowOne) {
-  const StabilityScore s = stability_score(shipped("paper-table1"));
-  EXPECT_LT(s.steps, 40);
-  EXPECT_FALSE(s.failure.empty());
-  EXPECT_LT(s.fitness, 1.0 + 1e-12 + (s.period ? 3.0 : 0.0));
-  if (!s.period) EXPECT_LT(s.fitness, 1.0);
+TEST(StabilityFitness, APeriodOneWalkerScoresItsOrbitAndItsStableMargin) {
+  const StabilitySettings settings;
+  const StabilityScore s = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  EXPECT_EQ(s.ode_steps, settings.ode_steps) << s.failure;
+  EXPECT_EQ(s.ode_outcome, Outcome::walking);
+  EXPECT_EQ(s.steps, settings.walk_steps) << s.failure;
+  EXPECT_EQ(s.period, 1) << s.failure;
+  EXPECT_LT(s.orbit_distance, settings.orbit_tolerance);
+  EXPECT_NEAR(s.exact_max_multiplier, 0.4224, 1e-3);  // as pdw analyse --model kneed gives it
+  EXPECT_NEAR(s.ode_max_multiplier, 0.4224, 0.02);    // the ODE walker's at dt 0.005, Coulomb friction
+  EXPECT_EQ(s.max_multiplier, std::max(s.ode_max_multiplier, s.exact_max_multiplier));
+  EXPECT_GE(s.stable_margin, 0.0);
+  EXPECT_LE(s.stable_margin, settings.margin_step * settings.margin_steps + 1e-12);
+  EXPECT_DOUBLE_EQ(s.fitness, 1.0 + 1.0 + 1.0 + 2.0 * (1.0 - s.max_multiplier) +
+                                  s.stable_margin / (settings.margin_step * settings.margin_steps));
+  EXPECT_GT(s.ode_distance, 0.0);
+  EXPECT_TRUE(s.failure.empty()) << s.failure;
+}
+
+// The from-rest walker of slope 0.15 put on slope 0.21 falls at once in both models, yet from its
+// start Newton finds a period-1 orbit of the exact model (unstable, max |λ| 3.4).  A walker that
+// falls from its start has no gait to score, stable or not: it scores its ODE steps.
+TEST(StabilityFitness, AWalkerThatFallsInOdeFromItsStartScoresItsStepsOnly) {
+  Walker w = shipped("evolved-rest-slope0.15");
+  w.slope = 0.21;
+  const StabilitySettings settings;
+  const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);
+  EXPECT_LT(s.ode_steps, 2);
+  EXPECT_EQ(s.ode_outcome, Outcome::fell);
+  EXPECT_EQ(s.period, 0);
+  EXPECT_TRUE(std::isnan(s.max_multiplier));
+  EXPECT_DOUBLE_EQ(s.fitness, static_cast<double>(s.ode_steps) / settings.ode_steps);
+  EXPECT_NE(s.failure.find("the ODE walk from the start ended"), std::string::npos) << s.failure;
+  // The premise: the exact model falls from this start too, and from where its walk got to Newton
+  // finds an orbit.
+  const KneedWalker k{kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
+  const analysis::GaitSeries walk = kneed_gait_series(k, settings.walk_steps);
+  EXPECT_TRUE(walk.fell);
+  const analysis::StrideMap map = kneed_section_map(k), jacobian = kneed_section_jacobian(k);
+  const analysis::FixedPointResult orbit =
+      analysis::find_fixed_point(map, walk.sections.back(), 1, analysis::AnalysisSettings{}, &jacobian);
+  ASSERT_TRUE(orbit.converged) << orbit.failure;
+  EXPECT_NEAR(analysis::floquet_multipliers(orbit.jacobian, analysis::AnalysisSettings{}).max_modulus, 3.41, 0.01);
+}
+
+// With unbounded friction the ODE walker of the steepest pushed walker walks another gait than the
+// exact model's period-1 orbit (period 2 at dt 0.001, docs/certify.md): its period-1 orbit, if
+// Newton finds one, is not the exact model's.  With Coulomb friction both models walk the same
+// period-1 gait (max |λ| 0.687 ODE, 0.688 exact at dt 0.001) and it counts.
+TEST(StabilityFitness, AnOrbitCountsOnlyWhenBothModelsWalkIt) {
+  const Walker w = shipped("evolved-curriculum-slope0.1974");
+  StabilitySettings settings;
+  settings.ode_steps = 60;  // enough to settle (max |λ| 0.69), and the test stays short
+  const StabilityScore other = stability_score(w, evaluation_sim(0), settings);
+  EXPECT_EQ(other.ode_steps, settings.ode_steps) << other.failure;
+  EXPECT_EQ(other.steps, settings.walk_steps) << other.failure;
+  EXPECT_NEAR(other.exact_max_multiplier, 0.688, 1e-3);
+  EXPECT_EQ(other.period, 0);
+  EXPECT_DOUBLE_EQ(other.fitness, 2.0);
+  EXPECT_FALSE(other.failure.empty());
+  const StabilityScore same = stability_score(w, evaluation_sim(1000), settings);
+  EXPECT_EQ(same.period, 1) << same.failure;
+  EXPECT_LT(same.orbit_distance, settings.orbit_tolerance);
+  EXPECT_LT(same.end_distance, settings.orbit_tolerance);
+  EXPECT_NEAR(same.exact_max_multiplier, 0.688, 1e-3);
+  EXPECT_NEAR(same.ode_max_multiplier, 0.688, 0.02);  // at the evaluations' dt 0.005
+  EXPECT_EQ(same.max_multiplier, std::max(same.ode_max_multiplier, same.exact_max_multiplier));
+  EXPECT_GE(same.fitness, 3.0 + 2.0 * (1.0 - same.max_multiplier));
 }
 
 TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
@@ -45,11 +109,15 @@ TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
   ps.gravity = w.gravity;
   ps.evolve_push = true;
   ps.theta_max = 0.6;
+  ps.sim = evaluation_sim(1000);
   ps.fitness = FitnessMode::stability;
   const WalkerProblem problem(ps);
   const ga::Evaluation e = problem.evaluate(problem.genome(w), {});
-  EXPECT_DOUBLE_EQ(e.fitness, stability_score(w, ps.stability).fitness);
-  EXPECT_EQ(WalkerMetrics::from(e.metrics)->steps, ps.stability.walk_steps);
+  const StabilityScore s = stability_score(w, ps.sim, ps.stability);
+  EXPECT_DOUBLE_EQ(e.fitness, s.fitness);
+  EXPECT_EQ(WalkerMetrics::from(e.metrics)->steps, ps.stability.ode_steps);  // the ODE walk's
+  EXPECT_DOUBLE_EQ(WalkerMetrics::from(e.metrics)->distance, s.ode_distance);
+  EXPECT_EQ(e.outcome, static_cast<int>(Outcome::walking));
   EXPECT_EQ(parse_fitness_mode("stability"), FitnessMode::stability);
   EXPECT_THROW(parse_fitness_mode("fast"), std::invalid_argument);
 }

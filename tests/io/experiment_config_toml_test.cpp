@@ -65,6 +65,14 @@ TEST(ExperimentConfigToml, CurriculumBoundListsMustMatchTheSlopes) {
             "config 'test.toml': key 'curriculum.push_max' needs walker.evolve_push = true (it bounds the evolved push)");
 }
 
+// The stability score's multipliers are the exact model's: its winner must be certified in ODE.
+TEST(ExperimentConfigToml, TheStabilityFitnessNeedsCertifiedWinners) {
+  EXPECT_EQ(error_of("[walker]\nfitness = \"stability\"\n"),
+            "config 'test.toml': key 'walker.fitness' = \"stability\" needs certify.required = true: the score's "
+            "multipliers are the exact model's, and a winner counts only once the ODE walker's agree (docs/evolve.md)");
+  EXPECT_EQ(error_of("[walker]\nfitness = \"stability\"\n[certify]\nrequired = true\n"), "(no error)");
+}
+
 TEST(ExperimentConfigToml, AStageLeftOutKeepsEveryStageDefault) {
   const auto c = parse_experiment_config("[[stage]]\nmax_steps = 100\n[[stage]]\nname = \"long\"\ngamma = 4.0\n", "t.toml");
   ASSERT_EQ(c.ga.stages.size(), 2u);
