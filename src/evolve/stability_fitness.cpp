@@ -1,6 +1,7 @@
 #include "evolve/stability_fitness.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,6 +54,15 @@ Outcome outcome_of(const analysis::GaitSeries& walk) {
   return Outcome::fell;
 }
 
+// 1 and 2, the period the walk's last sections repeat with more closely first.
+std::array<int, 2> walk_periods(const analysis::GaitSeries& walk) {
+  const auto& x = walk.sections;
+  const auto spread = [&](std::size_t k) {
+    return x.size() > k ? (x.back() - x[x.size() - 1 - k]).cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+  };
+  return spread(2) < spread(1) ? std::array{2, 1} : std::array{1, 2};
+}
+
 std::string walk_failure(const char* model, const analysis::GaitSeries& walk) {
   return std::string(model) + " walk from the start ended after " + std::to_string(walk.steps()) + " steps (" +
          walk.failure + ")";
@@ -90,16 +100,25 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
     s.failure = walk_failure("the exact model's", walk);
     return s;
   }
-  // Rung 3: the exact model's orbit from where its walk got to (period 1, else period 2), the ODE
-  // walker's of the same period from where its walk got to, and the two the same.
+  // Rung 3: the exact model's orbit from where its walk got to, of the walk's own period (1 or 2,
+  // whichever its last sections repeat with more closely; a period-2 gait has an unstable period-1
+  // orbit beside it, which is not the walker's gait), else of the other; the ODE walker's of the
+  // same period from where its walk got to; and the two the same.
   Orbit exact;
   int period = 0;
-  for (int k_try : {1, 2}) {
+  for (int k_try : walk_periods(walk)) {
     exact = exact_orbit_of(k, walk.sections.back(), k_try);
-    if (exact.found) {
-      period = k_try;
-      break;
+    if (!exact.found) continue;
+    period = k_try;
+    // A walk that converges onto a period-1 orbit with a negative multiplier repeats best every
+    // second step, and P^2's fixed point is then that period-1 orbit (its multipliers squared).
+    const auto points = analysis::orbit_points(kneed_section_map(k), exact.x, period);
+    if (period == 2 && points.size() == 2 &&
+        (points[1] - points[0]).cwiseAbs().maxCoeff() <= analysis::AnalysisSettings{}.periodicity_tolerance) {
+      exact = exact_orbit_of(k, exact.x, 1);
+      period = exact.found ? 1 : 0;
     }
+    break;
   }
   if (!exact.found) {
     s.failure = "the exact model has " + exact.failure;

@@ -8,10 +8,10 @@
 //   + exact steps / walk_steps                     in [0, 1]   the exact planar model (src/kneed,
 //                                                              exact Jacobians) walks from its start
 //   + 1                                            the same orbit in both models: Newton finds the
-//                                                  exact model's period-1 orbit (else period 2) from
-//                                                  that walk's last section and the ODE walker's
-//                                                  orbit of that period from its walk's last
-//                                                  section; the ODE walk ended on its orbit, the two
+//                                                  exact model's orbit of the walk's period (1 or 2,
+//                                                  else the other) from that walk's last section
+//                                                  and the ODE walker's of that period from its
+//                                                  walk's last section; the ODE walk ended on it, the two
 //                                                  orbits lie within orbit_tolerance (nearest
 //                                                  phase) and their max |λ| within
 //                                                  multiplier_tolerance (the certificate's checks)

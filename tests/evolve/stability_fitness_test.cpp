@@ -51,6 +51,19 @@ TEST(StabilityFitness, APeriodOneWalkerScoresItsOrbitAndItsStableMargin) {
   EXPECT_TRUE(s.failure.empty()) << s.failure;
 }
 
+// A period-2 gait has an unstable period-1 orbit beside it (born where it flipped); the score is
+// the gait's own: the from-rest walker of slope 0.1 walks period 2 in both models (max |λ| 0.216
+// ODE, 0.215 exact at dt 0.001, Coulomb friction).
+TEST(StabilityFitness, APeriodTwoWalkerScoresItsPeriodTwoOrbit) {
+  StabilitySettings settings;
+  settings.margin_steps = 0;  // the orbit is the point here
+  const StabilityScore s = stability_score(shipped("evolved-rest-pushfamily-slope0.1"), evaluation_sim(1000), settings);
+  EXPECT_EQ(s.period, 2) << s.failure;
+  EXPECT_NEAR(s.exact_max_multiplier, 0.215, 2e-3);
+  EXPECT_NEAR(s.ode_max_multiplier, 0.215, 0.05);  // at dt 0.005
+  EXPECT_DOUBLE_EQ(s.fitness, 3.0 + 2.0 * (1.0 - s.max_multiplier));
+}
+
 // The from-rest walker of slope 0.15 put on slope 0.21 falls at once in both models, yet from its
 // start Newton finds a period-1 orbit of the exact model (unstable, max |λ| 3.4).  A walker that
 // falls from its start has no gait to score, stable or not: it scores its ODE steps.
