@@ -203,10 +203,12 @@ std::vector<ConfigField> make_config_fields() {
   f.push_back(integer<C>("stability.ode_steps", [](auto& c) -> auto& { return c.problem.stability.ode_steps; }, 1, 100000,
                          100, "steps", "the ODE walk from the start the score's orbit terms need complete (at sim's settings)"));
   f.push_back(integer<C>("stability.walk_steps", [](auto& c) -> auto& { return c.problem.stability.walk_steps; }, 1, 100000,
-                         40, "steps", "the exact model's walk from the start (walker.fitness = \"stability\")"));
+                         100, "steps", "the exact model's walk from the start (walker.fitness = \"stability\")"));
+  f.push_back(number<C>("stability.settle_tolerance", [](auto& c) -> auto& { return c.problem.stability.settle_tolerance; }, 1e-12,
+                        1, 1e-4, "section units", "each walk must end this close to its own orbit (nearest phase, max-norm)"));
   f.push_back(number<C>("stability.orbit_tolerance", [](auto& c) -> auto& { return c.problem.stability.orbit_tolerance; }, 1e-9,
                         10, 0.05, "section units",
-                        "the ODE and exact orbits, and the ODE walk's end and its orbit, this close (nearest phase, max-norm)"));
+                        "the ODE and exact orbits this close (nearest phase, max-norm)"));
   f.push_back(number<C>("stability.multiplier_tolerance", [](auto& c) -> auto& { return c.problem.stability.multiplier_tolerance; },
                         1e-9, 10, 0.15, "", "the ODE and exact orbits' max |multiplier| this close"));
   f.push_back(number<C>("stability.margin_step", [](auto& c) -> auto& { return c.problem.stability.margin_step; }, 1e-6, 0.5,
@@ -267,7 +269,7 @@ const std::vector<ConfigSection>& config_sections() {
        "(docs/evolve.md)."},
       {"stability",
        "Beyond the paper, with walker.fitness = \"stability\": score = ODE steps/ode_steps + (all walked: exact\n"
-       "steps/walk_steps) + (all walked: the same orbit in both models: 1 + 2*max(0, 1 - max|multiplier|) +\n"
+       "steps/walk_steps) + (all walked, both settled on the same orbit: 1 + 2*max(0, 1 - max|multiplier|) +\n"
        "stable margin / (margin_step*margin_steps)); needs certify.required (docs/evolve.md)."},
       {"certify",
        "Beyond the paper: the winner of each phase (the run, each curriculum step, the final step) counts\n"

@@ -132,16 +132,21 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
     return s;
   }
   s.ode_max_multiplier = on_ode.max_multiplier;
-  s.end_distance = analysis::distance_to_nearest(ode.sections.back(), analysis::orbit_points(ode_map, on_ode.x, period));
-  s.orbit_distance = analysis::distance_to_nearest(on_ode.x, analysis::orbit_points(kneed_section_map(k), exact.x, period));
+  const auto exact_points = analysis::orbit_points(kneed_section_map(k), exact.x, period);
+  s.end_distance = std::max(analysis::distance_to_nearest(ode.sections.back(), analysis::orbit_points(ode_map, on_ode.x, period)),
+                            analysis::distance_to_nearest(walk.sections.back(), exact_points));
+  s.orbit_distance = analysis::distance_to_nearest(on_ode.x, exact_points);
   const double multiplier_difference = std::fabs(s.ode_max_multiplier - s.exact_max_multiplier);
-  if (!(s.end_distance <= settings.orbit_tolerance && s.orbit_distance <= settings.orbit_tolerance &&
-        multiplier_difference <= settings.multiplier_tolerance)) {
+  if (!(s.end_distance <= settings.settle_tolerance)) {
+    s.failure = "the walks do not settle on their period-" + std::to_string(period) + " orbits: one ends " +
+                significant_text(s.end_distance, 3) + " from its own (tolerance " + significant_text(settings.settle_tolerance, 3) + ")";
+    return s;
+  }
+  if (!(s.orbit_distance <= settings.orbit_tolerance && multiplier_difference <= settings.multiplier_tolerance)) {
     s.failure = "the two models walk different gaits: period-" + std::to_string(period) + " orbits " +
-                significant_text(s.orbit_distance, 3) + " apart, the ODE walk ends " + significant_text(s.end_distance, 3) +
-                " from its own (tolerance " + significant_text(settings.orbit_tolerance, 3) + "), max |λ| ODE " +
-                significant_text(s.ode_max_multiplier, 3) + ", exact " + significant_text(s.exact_max_multiplier, 3) +
-                " (tolerance " + significant_text(settings.multiplier_tolerance, 3) + ")";
+                significant_text(s.orbit_distance, 3) + " apart (tolerance " + significant_text(settings.orbit_tolerance, 3) +
+                "), max |λ| ODE " + significant_text(s.ode_max_multiplier, 3) + ", exact " +
+                significant_text(s.exact_max_multiplier, 3) + " (tolerance " + significant_text(settings.multiplier_tolerance, 3) + ")";
     return s;
   }
   s.period = period;

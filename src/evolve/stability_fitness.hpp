@@ -11,9 +11,11 @@
 //                                                  exact model's orbit of the walk's period (1 or 2,
 //                                                  else the other) from that walk's last section
 //                                                  and the ODE walker's of that period from its
-//                                                  walk's last section; the ODE walk ended on it, the two
-//                                                  orbits lie within orbit_tolerance (nearest
-//                                                  phase) and their max |λ| within
+//                                                  walk's last section; each walk ended on its
+//                                                  orbit (within settle_tolerance: it converges
+//                                                  onto it, as the certificate's periodic check
+//                                                  asks), the two orbits lie within orbit_tolerance
+//                                                  (nearest phase) and their max |λ| within
 //                                                  multiplier_tolerance (the certificate's checks)
 //   + 2 · max(0, 1 − max|λ|)                       in [0, 2]   the orbit is stable, the more the
 //                                                  better; max|λ| the larger of the two models'
@@ -33,8 +35,12 @@ namespace pdw::evolve {
 
 struct StabilitySettings {
   int ode_steps = 100;           // the ODE walk from the start (as the robustness check's required steps)
-  int walk_steps = 40;           // the exact model's walk from the start
-  double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf and |ODE walk's end − x*ODE|_inf (the certificate's tolerance)
+  int walk_steps = 100;          // the exact model's walk from the start
+  // Each walk's end to its own orbit (nearest phase): a walk that has converged onto a stable orbit
+  // is there to ~1e-10 after 100 steps; one still wandering (another attractor beside a stable
+  // orbit Newton finds) is 1e-3 and more away.
+  double settle_tolerance = 1e-4;
+  double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf (the certificate's fixed-point tolerance)
   double multiplier_tolerance = 0.15;  // | max|λ|_ODE − max|λ|_exact | (the certificate's)
   double margin_step = 0.01;     // [rad] slope step of the branch continuation
   int margin_steps = 4;          // steps looked at up the slope (the margin is capped at their sum)
@@ -49,7 +55,7 @@ struct StabilityScore {
   // The exact model's walk from the start (run only when the ODE walk completed).
   int steps = 0;
   int period = 0;              // of the orbit both models walk (1 or 2), 0 = none
-  double end_distance = std::numeric_limits<double>::quiet_NaN();    // the ODE walk's end to its orbit
+  double end_distance = std::numeric_limits<double>::quiet_NaN();    // the farther walk's end from its orbit
   double orbit_distance = std::numeric_limits<double>::quiet_NaN();  // the ODE orbit to the exact one
   double ode_max_multiplier = std::numeric_limits<double>::quiet_NaN();
   double exact_max_multiplier = std::numeric_limits<double>::quiet_NaN();

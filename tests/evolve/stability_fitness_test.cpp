@@ -2,7 +2,7 @@
 // in both models gets the orbit's multiplier and a stable margin up the slope, and the score the
 // formula gives; a walker that falls in ODE from its start scores its ODE steps only, even where
 // the exact model has a stable orbit near where it got to; a walker whose ODE walk settles on
-// another gait than the exact model's earns no orbit; the walker problem in stability mode scores
+// another gait than the exact model's, or a walk that does not settle on the orbit, earns no orbit; the walker problem in stability mode scores
 // genomes so, with the ODE walk as its metrics.
 #include <gtest/gtest.h>
 
@@ -113,6 +113,24 @@ TEST(StabilityFitness, AnOrbitCountsOnlyWhenBothModelsWalkIt) {
   EXPECT_NEAR(same.ode_max_multiplier, 0.688, 0.02);  // at the evaluations' dt 0.005
   EXPECT_EQ(same.max_multiplier, std::max(same.ode_max_multiplier, same.exact_max_multiplier));
   EXPECT_GE(same.fitness, 3.0 + 2.0 * (1.0 - same.max_multiplier));
+}
+
+// The from-rest walker of slope 0.1 with θ 0.2009 at slope 0.11 (a stability curriculum's best
+// there): robust in ODE, period 2 with max |λ| 0.59; the exact model from the same start does not
+// settle (not periodic after 150 steps, spread 0.009) though Newton finds a stable period-2 orbit
+// from where its walk got to.  A walk that does not converge onto the orbit is not walking it.
+TEST(StabilityFitness, AnOrbitTheWalkDoesNotSettleOnEarnsNothing) {
+  Walker w = shipped("slope0.1-rest");
+  w.slope = 0.11;
+  w.genes.theta = 0.20093092486758424;
+  const StabilitySettings settings;
+  const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);
+  EXPECT_EQ(s.ode_steps, settings.ode_steps);
+  EXPECT_EQ(s.steps, settings.walk_steps);
+  EXPECT_GT(s.end_distance, settings.settle_tolerance);
+  EXPECT_EQ(s.period, 0);
+  EXPECT_DOUBLE_EQ(s.fitness, 2.0);
+  EXPECT_NE(s.failure.find("do not settle"), std::string::npos) << s.failure;
 }
 
 TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
