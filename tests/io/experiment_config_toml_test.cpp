@@ -67,10 +67,10 @@ TEST(ExperimentConfigToml, CurriculumBoundListsMustMatchTheSlopes) {
 
 // The stability score's multipliers are the exact model's: its winner must be certified in ODE.
 TEST(ExperimentConfigToml, TheStabilityFitnessNeedsCertifiedWinners) {
-  EXPECT_EQ(error_of("[walker]\nfitness = \"stability\"\n"),
+  EXPECT_EQ(toml_error_of("[walker]\nfitness = \"stability\"\n"),
             "config 'test.toml': key 'walker.fitness' = \"stability\" needs certify.required = true: the score's "
             "multipliers are the exact model's, and a winner counts only once the ODE walker's agree (docs/evolve.md)");
-  EXPECT_EQ(error_of("[walker]\nfitness = \"stability\"\n[certify]\nrequired = true\n"), "(no error)");
+  EXPECT_EQ(toml_error_of("[walker]\nfitness = \"stability\"\n[certify]\nrequired = true\n"), "(no error)");
 }
 
 TEST(ExperimentConfigToml, AStageLeftOutKeepsEveryStageDefault) {
