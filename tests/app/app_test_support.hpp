@@ -4,21 +4,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 
+#include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw_test {
 
-inline std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+inline std::string read(const std::filesystem::path& p) { return file_text(p); }
 
 // A scratch path of this test process, in a folder made for it (mkdtemp) and removed at exit:
 // other tests and other checkouts run the same tests on the machine at once.

@@ -32,7 +32,7 @@ analysis::SweepResult flip_sweep(analysis::SweepSettings& s) {
   s.brute.transient_steps = 20;
   s.brute.kept_steps = 4;
   const Eigen::VectorXd start = Eigen::VectorXd::Constant(1, 0.01);
-  return analysis::sweep_slopes(f, slopes, {.slope = -0.1, .orbit_guess = start, .walk_start = start}, s);
+  return analysis::sweep_slopes(f, slopes, {.slope = -0.1, .orbit_guess = start, .walk_start = start, .walk_failure = {}}, s);
 }
 
 TEST(SweepReport, JsonHasTheBranchesTheBifurcationsAndTheSettings) {
