@@ -2,8 +2,8 @@
 // in both models gets the orbit's multiplier and a stable margin up the slope, and the score the
 // formula gives; a walker that falls in ODE from its start scores its ODE steps only, even where
 // the exact model has a stable orbit near where it got to; a walker whose ODE walk settles on
-// another gait than the exact model's, or a walk that does not settle on the orbit, earns no orbit; the walker problem in stability mode scores
-// genomes so, with the ODE walk as its metrics.
+// another gait than the exact model's, or a walk that has not yet settled on the orbit, earns no
+// orbit; the walker problem in stability mode scores genomes so, with the ODE walk as its metrics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,21 +115,27 @@ TEST(StabilityFitness, AnOrbitCountsOnlyWhenBothModelsWalkIt) {
   EXPECT_GE(same.fitness, 3.0 + 2.0 * (1.0 - same.max_multiplier));
 }
 
-// The from-rest walker of slope 0.1 with θ 0.2009 at slope 0.11 (a stability curriculum's best
-// there): robust in ODE, period 2 with max |λ| 0.59; the exact model from the same start does not
-// settle (not periodic after 150 steps, spread 0.009) though Newton finds a stable period-2 orbit
-// from where its walk got to.  A walk that does not converge onto the orbit is not walking it.
-TEST(StabilityFitness, AnOrbitTheWalkDoesNotSettleOnEarnsNothing) {
-  Walker w = shipped("slope0.1-rest");
-  w.slope = 0.11;
-  w.genes.theta = 0.20093092486758424;
-  const StabilitySettings settings;
-  const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);
-  EXPECT_EQ(s.ode_steps, settings.ode_steps);
-  EXPECT_EQ(s.steps, settings.walk_steps);
-  EXPECT_EQ(s.period, 0);
-  EXPECT_DOUBLE_EQ(s.fitness, 2.0);
-  EXPECT_FALSE(s.failure.empty());  // the walks do not settle, or the ODE walker has no orbit there
+// The pushed walker of slope 0.05 walks onto its period-1 orbit (max |λ| 0.42) from its start: 8
+// steps in, both walks are still 7e-4 from it (> the 1e-4 a settled walk is within), 20 steps in,
+// 2e-8.  A walk that has not converged onto the orbit Newton finds is not walking it yet, and earns
+// its steps only; the same walk a little longer earns the orbit.
+TEST(StabilityFitness, AWalkThatHasNotSettledOnItsOrbitEarnsNoOrbit) {
+  StabilitySettings settings;
+  settings.margin_steps = 0;  // the settle rung is the point here
+  settings.ode_steps = settings.walk_steps = 8;
+  const StabilityScore early = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  EXPECT_EQ(early.steps, 8) << early.failure;
+  EXPECT_NEAR(early.exact_max_multiplier, 0.4224, 1e-3);  // the orbit is found...
+  EXPECT_GT(early.end_distance, settings.settle_tolerance);  // ...but a walk is not on it yet
+  EXPECT_EQ(early.period, 0);
+  EXPECT_TRUE(std::isnan(early.max_multiplier));
+  EXPECT_DOUBLE_EQ(early.fitness, 2.0);
+  EXPECT_EQ(early.failure.rfind("the walks do not settle on their period-1 orbits", 0), 0u) << early.failure;
+  settings.ode_steps = settings.walk_steps = 20;
+  const StabilityScore settled = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  EXPECT_LT(settled.end_distance, settings.settle_tolerance) << settled.failure;
+  EXPECT_EQ(settled.period, 1);
+  EXPECT_DOUBLE_EQ(settled.fitness, 3.0 + 2.0 * (1.0 - settled.max_multiplier));
 }
 
 TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
