@@ -36,6 +36,11 @@ void add(CLI::App& app) {
   cmd->add_option("--out", o->out, "Folder for certificate.json (default: none, the lines on stdout only)");
   pdw::app::add_setting_flag(*cmd, "--steps", o->settings.steps,
                              pdw::app::integer_setting(16, 100000, "steps", "Heel strikes of each free walk analysed"));
+  pdw::app::add_setting_flag(*cmd, "--multiplier-tolerance", o->settings.multiplier_tolerance,
+                             pdw::app::number_setting(1e-9, 10, "", "The two models' max |λ| this close (exact_multipliers)"));
+  pdw::app::add_setting_flag(*cmd, "--fixed-point-tolerance", o->settings.fixed_point_tolerance,
+                             pdw::app::number_setting(1e-9, 10, "section units",
+                                                      "The two models' orbits this close, max-norm, nearest phase (exact_fixed_point)"));
   pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::coulomb_friction_flag);
   cmd->callback([o] { run(*o); });
 }

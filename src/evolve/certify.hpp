@@ -21,13 +21,14 @@ namespace pdw::evolve {
 struct CertifySettings {
   int steps = 150;  // heel strikes of each free walk analysed (pdw run's analysis)
   SimSettings sim;  // the ODE walker's nominal settings (dt 0.001, the analyser's)
-  // The ODE and exact models differ in their modelling (3D bodies with soft contacts against the
-  // planar mechanism with ideal impulses): on the shipped walkers whose gaits have the same period
-  // their max |λ| differ by 0.03–0.11 and their fixed points by up to ~0.03 rad (docs/certify.md).
-  // The tolerances sit above that spread, and well below what tells two gaits apart (0.2–0.5 in
-  // |λ|, 0.1 rad and more in the fixed point, where the models walk different gaits).
-  double multiplier_tolerance = 0.15;   // | max|λ|_ODE − max|λ|_exact |
-  double fixed_point_tolerance = 0.05;  // |x*_ODE − x*_exact|_inf, nearest phase [section units]
+  // The ODE walker (3D bodies, soft contacts, a time step) and the exact model (the planar
+  // mechanism, ideal impulses) are two models of one mechanism; with Coulomb friction their
+  // difference shrinks at first order in dt (docs/crosscheck.md).  At dt 0.001 the shipped walkers
+  // whose gaits have the same period differ by at most 0.007 in max |λ| and 0.0010 in the fixed
+  // point (docs/certify.md).  The tolerances sit 4× and 10× above that, and far below what tells two
+  // gaits apart (0.2–0.5 in |λ|, 0.1 rad and more in the fixed point).
+  double multiplier_tolerance = 0.03;   // | max|λ|_ODE − max|λ|_exact |
+  double fixed_point_tolerance = 0.01;  // |x*_ODE − x*_exact|_inf, nearest phase [section units]
   // The settings the verdict must survive (docs/analysis.md: a fact survives dt and the
   // difference step).
   double dt_factor = 0.5;

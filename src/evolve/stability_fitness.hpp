@@ -16,7 +16,8 @@
 //                                                  onto it, as the certificate's periodic check
 //                                                  asks), the two orbits lie within orbit_tolerance
 //                                                  (nearest phase) and their max |λ| within
-//                                                  multiplier_tolerance (the certificate's checks)
+//                                                  multiplier_tolerance (the certificate's checks,
+//                                                  looser: at the GA's dt the models differ more)
 //   + 2 · max(0, 1 − max|λ|)                       in [0, 2]   the orbit is stable, the more the
 //                                                  better; max|λ| the larger of the two models'
 //   + stable slope margin / (margin_step · margin_steps)   in [0, 1]   how far up the slope the
@@ -40,8 +41,11 @@ struct StabilitySettings {
   // is there to ~1e-10 after 100 steps; one still wandering (another attractor beside a stable
   // orbit Newton finds) is 1e-3 and more away.
   double settle_tolerance = 1e-4;
-  double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf (the certificate's fixed-point tolerance)
-  double multiplier_tolerance = 0.15;  // | max|λ|_ODE − max|λ|_exact | (the certificate's)
+  // The two models' orbits alike: looser than the certificate's 0.01 and 0.03, which judge ODE at
+  // dt 0.001; the score's ODE walk is at the GA's dt (0.005), where a period-2 walker's max |λ|
+  // differs from the exact model's by up to 0.03.
+  double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf
+  double multiplier_tolerance = 0.15;  // | max|λ|_ODE − max|λ|_exact |
   double margin_step = 0.01;     // [rad] slope step of the branch continuation
   int margin_steps = 4;          // steps looked at up the slope (the margin is capped at their sum)
 };

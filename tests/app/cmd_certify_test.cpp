@@ -28,6 +28,19 @@ TEST(CmdCertify, AWalkerThatDoesNotSettleExitsOneNamingTheCheck) {
   std::filesystem::remove_all(dir);
 }
 
+// slope0.05-push's two models agree to 2e-5 in max |λ| and 6e-4 in the fixed point: certified at
+// the default tolerances (tests/evolve/certify_test.cpp), not when the user asks for closer.
+TEST(CmdCertify, ModelsFartherApartThanTheUsersTolerancesAreNotCertified) {
+  const auto r = pdw_test::pdw("certify " + walkers + "slope0.05-push.json --steps 40 --multiplier-tolerance 1e-6 --fixed-point-tolerance 1e-4", 600);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("pass  exact_period"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAIL  exact_multipliers"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tolerance 1e-06)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAIL  exact_fixed_point"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tolerance 0.0001)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not certified: exact_multipliers"), std::string::npos) << r.output;
+}
+
 TEST(CmdCertify, BadInputExitsTwoNamingIt) {
   auto r = pdw_test::pdw("certify /nonexistent/walker.json", 60);
   EXPECT_EQ(r.code, 2) << r.output;
@@ -38,6 +51,9 @@ TEST(CmdCertify, BadInputExitsTwoNamingIt) {
   r = pdw_test::pdw("certify " + walkers + "slope0.05-push.json --steps 3", 60);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--steps"), std::string::npos) << r.output;
+  r = pdw_test::pdw("certify " + walkers + "slope0.05-push.json --multiplier-tolerance 0", 60);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--multiplier-tolerance = 0: expected a number in [1e-09, 10]"), std::string::npos) << r.output;
   r = pdw_test::pdw("certify", 60);
   EXPECT_NE(r.code, 0) << r.output;
 }
