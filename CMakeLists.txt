@@ -3,8 +3,9 @@ project(pdw VERSION 0.1.0 LANGUAGES CXX)
 
 # pdw: evolve, simulate, render and analyse passive dynamic walkers.
 # Module map (dependencies point one way):
-#   src/app (pdw command) -> src/evolve (experiment layer) -> src/sim, src/ga, analysis -> src/core
-#   render/ -> src/core scene snapshots only.  src/io holds files (JSON, TOML, CSV, atomic writes).
+#   src/app (pdw's command line) -> src/commands (one function per command) -> src/evolve
+#   (experiment layer), src/io, render/ -> src/sim, src/ga, analysis -> src/core.
+#   render/video knows src/core scene snapshots only.  src/io holds files (JSON, TOML, CSV, atomic writes).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -43,6 +44,7 @@ include(cmake/PdwInstall.cmake)
 add_subdirectory(src)
 add_subdirectory(analysis)
 add_subdirectory(render)
+add_subdirectory(src/commands)  # above every library; below src/app only
 add_subdirectory(src/app)
 pdw_install_package()
 

@@ -1,35 +1,22 @@
 // `pdw certify WALKER.json [--out DIR]`: is the walker's gait a fact?  Prints one line per check
-// of evolve::certify_walker and the verdict; exit 0 only when certified, 1 when not, 2 for bad
-// input.  With --out, DIR/certificate.json.
+// of commands::certify and the verdict; exit 0 only when certified, 1 when not, 2 for bad input.
+// With --out, DIR/certificate.json.
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
-#include "evolve/certify.hpp"
-#include "io/certificate_json.hpp"
-#include "io/output_schema.hpp"
-#include "io/walker_file.hpp"
+#include "commands/certify.hpp"
 
 namespace {
 
-struct Options {
-  pdw::app::WalkerInput walker;
-  std::string out;
-  pdw::evolve::CertifySettings settings;
-};
-
-void run(const Options& o) {
-  const pdw::io::WalkerFile file = pdw::io::load_walker_file(o.walker.file, o.walker.allow_out_of_range);
-  const pdw::evolve::Certificate c = pdw::evolve::certify_walker(file.walker, o.settings);
+void run_certify(const pdw::commands::CertifyRequest& request) {
+  const auto& [c, written] = pdw::commands::certify(request);
   for (const auto& check : c.checks) std::cout << (check.passed ? "  pass  " : "  FAIL  ") << check.name << ": " << check.detail << "\n";
-  if (!o.out.empty()) {
-    pdw::io::write_certificate(o.out, c);
-    std::cerr << "pdw certify: wrote " << o.out << "/" << pdw::io::schema::file::certificate_json << "\n";
-  }
-  std::cout << "pdw certify: " << o.walker.file << ": " << c.verdict_line() << "\n";
-  if (!c.certified) throw pdw::app::CommandFailed("pdw certify: " + o.walker.file + " is not certified", 1);
+  for (const auto& f : written) std::cerr << "pdw certify: wrote " << f.string() << "\n";
+  std::cout << "pdw certify: " << request.walker.file << ": " << c.verdict_line() << "\n";
+  if (!c.certified) throw pdw::app::CommandFailed("pdw certify: " + request.walker.file + " is not certified", 1);
 }
 
-void add(CLI::App& app) {
-  auto o = std::make_shared<Options>();
+void add_certify(CLI::App& app) {
+  auto o = std::make_shared<pdw::commands::CertifyRequest>();
   auto* cmd = app.add_subcommand(
       "certify", "Certify a walker: periodic in ODE, orbit found, stable, the same in the exact model and at other settings");
   pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON, with genes)")->required();
@@ -42,9 +29,9 @@ void add(CLI::App& app) {
                              pdw::app::number_setting(1e-9, 10, "section units",
                                                       "The two models' orbits this close, max-norm, nearest phase (exact_fixed_point)"));
   pdw::app::add_sim_flags(*cmd, o->settings.sim, pdw::app::coulomb_friction_flag);
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o] { run_certify(*o); });
 }
 
-const pdw::app::CommandRegistration registration{"certify", 55, add};
+const pdw::app::CommandRegistration certify_registration{"certify", 55, add_certify};
 
 }  // namespace

@@ -2,7 +2,8 @@
 // Subcommands of `pdw` register themselves here; main() builds the CLI from the registry.  Each
 // cmd_*.cpp defines one `static const pdw::app::CommandRegistration reg{"name", order, add_fn};`
 // whose add_fn adds a CLI11 subcommand and sets its callback.  A callback that fails throws
-// pdw::app::CommandFailed (a message and an exit code), or any std::exception (exit code 2).
+// pdw::app::CommandFailed (a message and an exit code), a commands::Failure (exit code 2 for a bad
+// request, 1 for work that did not succeed), or any std::exception (exit code 2).
 
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -76,21 +76,12 @@ template CLI::Option* add_setting_flag(CLI::App&, const std::string&, double&, c
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, std::optional<int>&, const evolve::Setting&);
 template CLI::Option* add_setting_flag(CLI::App&, const std::string&, std::optional<double>&, const evolve::Setting&);
 
-void add_field_flag(CLI::App& command, const std::string& key, const std::shared_ptr<FieldFlags>& flags) {
+void add_field_flag(CLI::App& command, const std::string& key, std::vector<commands::FieldText>& fields) {
   const evolve::ConfigField& field = config_field(key);
   const std::string flag = "--" + field.name();
   command.add_option_function<std::string>(
-      flag, [flags, key, flag](const std::string& text) { flags->push_back({key, flag, text}); },
+      flag, [&fields, key, flag](const std::string& text) { fields.push_back({key, flag, text}); },
       field.setting.doc + " (sets " + key + "; " + field.setting.expected() + ")");
-}
-
-void apply_field_flags(const FieldFlags& flags, evolve::ExperimentConfig& config) {
-  try {
-    for (const auto& f : flags) evolve::set_from_flag(config, f.key, f.flag, f.text);
-    evolve::validate(config);
-  } catch (const evolve::SettingError& e) {
-    throw CommandFailed(e.what(), 2);
-  }
 }
 
 void add_allow_out_of_range(CLI::App& command, bool& allow) {

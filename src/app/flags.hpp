@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "commands/evolve.hpp"
+#include "commands/request.hpp"
 #include "evolve/config_field.hpp"
 #include "evolve/experiment_config.hpp"
 #include "sim/simulate.hpp"
@@ -37,25 +39,13 @@ evolve::Setting seconds_setting(std::string doc);
 template <class T>
 CLI::Option* add_setting_flag(CLI::App& command, const std::string& flag, T& target, const evolve::Setting& setting);
 
-// Flags that set a config field of an experiment (pdw evolve's --seed sets ga.seed): what the user
-// typed, applied to the config the command reads.
-struct FieldFlag {
-  std::string key;   // "ga.population"
-  std::string flag;  // "--population"
-  std::string text;  // as typed
-};
-using FieldFlags = std::vector<FieldFlag>;
-// Adds --NAME (NAME: the field's name after its section) for config field `key`.
-void add_field_flag(CLI::App& command, const std::string& key, const std::shared_ptr<FieldFlags>& flags);
-// Sets every flag's field in `config`, then validates the whole config; throws CommandFailed
-// (exit code 2) naming the flag, its text and what was expected.
-void apply_field_flags(const FieldFlags& flags, evolve::ExperimentConfig& config);
+// Adds --NAME (NAME: the field's name after its section) for config field `key`: what the user
+// types goes into `fields`, for the command to put over the config it reads (pdw evolve's --seed
+// sets ga.seed).
+void add_field_flag(CLI::App& command, const std::string& key, std::vector<commands::FieldText>& fields);
 
 // A walker file and whether genes outside the paper's ranges are accepted (--allow-out-of-range).
-struct WalkerInput {
-  std::string file;
-  bool allow_out_of_range = false;
-};
+using commands::WalkerInput;
 // Adds the positional `name` (its help `doc`) and --allow-out-of-range; returns the positional.
 void add_allow_out_of_range(CLI::App& command, bool& allow);
 CLI::Option* add_walker_input(CLI::App& command, WalkerInput& input, const std::string& name, const std::string& doc);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/command_registry.hpp"
+#include "commands/failure.hpp"
 #include "core/version.hpp"
 #include "io/interrupt_cleanup.hpp"
 #include "io/shipped_assets.hpp"
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const pdw::app::CommandFailed& e) {
     std::cerr << "pdw: " << e.what() << "\n";
     return e.code;
+  } catch (const pdw::commands::Failure& e) {  // a bad request exits 2, work that did not succeed 1
+    std::cerr << "pdw: " << e.what() << "\n";
+    return e.kind == pdw::commands::Failure::Kind::bad_request ? 2 : 1;
   } catch (const std::exception& e) {
     std::cerr << "pdw: error: " << e.what() << "\n";
     return 2;

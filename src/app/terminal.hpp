@@ -4,16 +4,35 @@
 // readable).
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <unistd.h>
 #include <vector>
+
+#include "commands/evolve.hpp"
+#include "commands/request.hpp"
+#include "commands/video.hpp"
 
 namespace pdw::app {
 
 // "PREFIX: warning: W" on stderr for each warning (PREFIX empty: "warning: W").
 inline void print_warnings(const std::string& prefix, const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << prefix << (prefix.empty() ? "" : ": ") << "warning: " << w << "\n";
+}
+
+// A command's notes (commands/request.hpp) as "PREFIX: NOTE" lines on stderr, as they come (no
+// prefix: the note alone).
+inline commands::Note note_printer(const std::string& prefix) {
+  return [prefix](const std::string& line) { std::cerr << prefix << (prefix.empty() ? "" : ": ") << line << "\n"; };
+}
+
+// "A, B, C": the files a command wrote.
+inline std::string file_list(const std::vector<std::filesystem::path>& files) {
+  std::string list;
+  for (const auto& f : files) list += (list.empty() ? "" : ", ") + f.string();
+  return list;
 }
 
 class Progress {
@@ -37,5 +56,30 @@ class Progress {
   bool tty_;
   bool dirty_ = false;
 };
+
+// An evolution's progress: one line per generation, rewritten in place on a terminal.
+inline commands::EvolveProgress evolve_progress() {
+  auto progress = std::make_shared<Progress>();
+  return {[progress](const evolve::GenerationProgress& p) { progress->update(p.line()); },
+          [progress](const std::string&) { progress->done(); }};
+}
+
+// A video's progress: on a terminal one line rewritten in place every 5 frames, in a log a plain
+// line every tenth of the clip; what was written on stdout, what was simulated on stderr.
+inline commands::VideoOutput video_output() {
+  auto frames = [](const std::string& what) {
+    auto out = std::make_shared<Progress>();
+    auto last_tenth = std::make_shared<long>(-1);
+    return std::function<void(long, long)>([out, what, last_tenth](long done, long total) {
+      const long tenth = done * 10 / total;
+      if (out->on_terminal() ? (done % 5 == 0 || done == total) : tenth != *last_tenth) {
+        *last_tenth = tenth;
+        out->update(what + ": frame " + std::to_string(done) + "/" + std::to_string(total));
+      }
+      if (done == total) out->done();
+    });
+  };
+  return {frames, &std::cout, &std::cerr};
+}
 
 }  // namespace pdw::app

@@ -1,11 +1,11 @@
-// The `pdw analyse` command end to end: files written, exit codes of --assert-periodic.
+// The `pdw analyse` command end to end: files written, exit codes of --assert-periodic.  The
+// analysis the command returns (roughness, the model chosen): tests/commands/analyse_test.cpp.
 #include <gtest/gtest.h>
 #include "app_test_support.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
@@ -29,26 +29,6 @@ TEST(CmdAnalyse, SimplestModelWritesAPeriodicStableGait) {
   EXPECT_DOUBLE_EQ(j.at("source").at("slope").get<double>(), 0.009);
   EXPECT_TRUE(std::filesystem::exists(dir / "return_map.csv"));
   std::filesystem::remove_all(dir);
-}
-
-TEST(CmdAnalyse, RoughnessGoesIntoGaitJsonAndATableOnStderr) {
-  const auto dir = pdw_test::scratch("pdw_cmd_analyse_roughness_test");
-  std::filesystem::remove_all(dir);
-  const std::string command = std::string(PDW_BINARY) + " analyse --model simplest --slope 0.009 --roughness --out " +
-                              dir.string() + " 2>" + (dir.string() + ".stderr") + " >/dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  std::ifstream gait(dir / "gait.json");
-  const auto r = nlohmann::json::parse(gait).at("roughness");
-  ASSERT_TRUE(r.is_object());
-  EXPECT_EQ(r.at("steps").size(), 11u);                // 1e-7 .. 1e-2, two per decade
-  EXPECT_EQ(r.at("quotient").at(0).size(), 4u);        // the simplest walker's 4 coordinates
-  for (const auto& plateau : r.at("plateaus")) EXPECT_TRUE(plateau.is_object());  // a smooth map
-  std::ifstream err(dir.string() + ".stderr");
-  const std::string table((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-  EXPECT_NE(table.find("roughness of the stride map"), std::string::npos) << table;
-  EXPECT_NE(table.find("plateau"), std::string::npos) << table;
-  std::filesystem::remove_all(dir);
-  std::filesystem::remove(dir.string() + ".stderr");
 }
 
 TEST(CmdAnalyse, AssertPeriodicFailsWithOneWhenTheWalkerFallsOrWanders) {

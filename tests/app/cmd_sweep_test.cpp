@@ -1,5 +1,6 @@
 // The `pdw sweep` command end to end: files and figures written, and every bad input a clear
-// error naming the flag, the value and what was expected, with a non-zero exit.
+// error naming the flag, the value and what was expected, with a non-zero exit.  The diagrams
+// themselves (the exact model's flip, a gene walker's branch): tests/commands/sweep_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -50,13 +51,8 @@ TEST(CmdSweep, SimplestModelWritesTheSweepAndItsFigures) {
   EXPECT_NE(r.err.find("flip"), std::string::npos) << r.err;
   std::ifstream in(dir / "sweep.json");
   const auto j = nlohmann::json::parse(in);
-  ASSERT_GE(j.at("bifurcations").size(), 1u);
-  EXPECT_EQ(j.at("bifurcations").at(0).at("kind"), "flip");
-  EXPECT_GT(j.at("bifurcations").at(0).at("slope").get<double>(), 0.0150);
-  EXPECT_LT(j.at("bifurcations").at(0).at("slope").get<double>(), 0.0152);
   EXPECT_EQ(j.at("slopes").at("count"), 4);
-  EXPECT_EQ(j.at("settings").at("brute").at("transient_steps"), 100);
-  EXPECT_EQ(j.at("source").at("model"), "simplest");
+  EXPECT_EQ(j.at("settings").at("brute").at("transient_steps"), 100);  // the flags reached the sweep
   EXPECT_TRUE(fs::exists(dir / "sweep.csv"));
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     for (const char* f : {"bifurcation.png", "bifurcation.svg", "bifurcation.gp", "bifurcation.dat", "multipliers.png",
@@ -86,49 +82,6 @@ TEST(CmdSweep, AWalkerWithNoOrbitAtTheFirstSlopeExitsOne) {
   // The paper's Table 1 walker falls after 2 steps in this model (docs/model.md).
   expect_error(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json --slopes 0.2974 --no-plot", 1,
                "the walker falls at slope 0.2974 after");
-}
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
-TEST(CmdSweep, TheExactModelLocatesTheCompassGaitsFirstFlipWithItsExactJacobian) {
-  const fs::path dir = scratch("pdw_cmd_sweep_kneed");
-  fs::remove_all(dir);
-  const SweepRun r = sweep(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/compass-gait.json --model kneed" +
-                           " --slopes 0.0525:0.0775:0.0005 --max-period 2 --transient 40 --steps 12 --no-plot --out " +
-                           dir.string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = read_json(dir / "sweep.json");
-  EXPECT_EQ(j.at("source").at("model"), "kneed");
-  EXPECT_EQ(j.at("source").at("jacobian"), "exact");
-  ASSERT_GE(j.at("bifurcations").size(), 1u);
-  const auto& flip = j.at("bifurcations").at(0);
-  EXPECT_EQ(flip.at("kind"), "flip");
-  EXPECT_EQ(flip.at("period_after"), 2);
-  // 0.0766356316 over 0.04..0.1 on a grid 5e-4 (docs/sweep.md); located to 1e-9 whatever the grid.
-  EXPECT_NEAR(flip.at("slope").get<double>(), 0.0766356316, 1e-8);
-  EXPECT_LE(flip.at("slope_bracket").get<double>(), 1e-9);
-  // Stable below the flip, unstable above it; every point a fixed point to Newton's tolerance.
-  for (const auto& p : j.at("branches").at(0).at("points")) {
-    EXPECT_LE(p.at("residual").get<double>(), 1e-10);
-    EXPECT_EQ(p.at("stable").get<bool>(), p.at("slope").get<double>() < flip.at("slope").get<double>())
-        << p.at("slope");
-  }
-  ASSERT_EQ(j.at("branches").size(), 2u);
-  EXPECT_EQ(j.at("branches").at(1).at("period"), 2);
-  fs::remove_all(dir);
-}
-
-TEST(CmdSweep, AGeneWalkerSweepsInTheExactModel) {
-  const SweepRun r = sweep(std::string(PDW_SOURCE_ROOT) +
-                           "/assets/walkers/slope0.05-push.json --model kneed --slopes 0.05:0.052:0.002 --transient 30 "
-                           "--steps 12 --no-plot");
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("branch 0: period 1"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("reached the end of the slope range at 0.052"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("period 1: 0.05 .. 0.052"), std::string::npos) << r.err;  // the free walk
 }
 
 TEST(CmdSweep, BadInputForTheExactModelIsAClearError) {

@@ -1,0 +1,45 @@
+#include "commands/basin.hpp"
+
+#include "commands/failure.hpp"
+#include "io/basin_files.hpp"
+#include "io/output_schema.hpp"
+#include "io/slope_range.hpp"
+#include "io/walker_file.hpp"
+
+namespace pdw::commands {
+namespace {
+
+std::vector<double> grid(const std::string& flag, const std::string& text) {
+  try {
+    return io::parse_slope_range(text, 10000).slopes;
+  } catch (const io::SlopeRangeError& e) {
+    bad_request("pdw basin: " + flag + " " + e.what());
+  }
+}
+
+}  // namespace
+
+BasinResult basin(const BasinRequest& r) {
+  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+  BasinResult result;
+  evolve::BasinSettings& s = result.settings = r.settings;
+  s.model = r.model == "ode" ? evolve::BasinModel::ode : evolve::BasinModel::exact;
+  s.thetas = grid("--theta", r.theta);
+  s.pushes = grid("--push", r.push);
+  try {
+    result.basin = evolve::measure_basin(file.walker, s);
+  } catch (const std::runtime_error& e) {
+    unsuccessful("pdw basin: " + r.walker.file + ": " + e.what());
+  }
+  result.summary = io::basin_summary(result.basin);
+  if (!r.out.empty()) {
+    const nlohmann::json source{{"walker_file", r.walker.file}, {"theta", r.theta}, {"push", r.push}, {"dt", s.sim.dt},
+                                {"coulomb_friction", s.sim.coulomb_friction}};
+    io::write_basin_files(r.out, result.basin, s, source);
+    namespace file = io::schema::file;
+    result.written = {r.out / file::basin_csv, r.out / file::basin_json};
+  }
+  return result;
+}
+
+}  // namespace pdw::commands

@@ -1,0 +1,33 @@
+#pragma once
+// `pdw basin` as a function: from which initial leg angle and push a walker's walk converges onto
+// its own orbit (evolve::measure_basin), and basin.csv and basin.json when a folder is given.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "commands/request.hpp"
+#include "evolve/basin.hpp"
+
+namespace pdw::commands {
+
+struct BasinRequest {
+  WalkerInput walker;
+  std::string theta, push;         // the grid, A:B:STEP each (as pdw sweep's slopes), at most 10000 values
+  std::string model = "kneed";     // kneed (the exact model) or ode
+  evolve::BasinSettings settings;  // its steps, tolerance, sim and threads (model and grid from above)
+  std::filesystem::path out;       // folder for basin.csv and basin.json; empty: none
+};
+
+struct BasinResult {
+  evolve::Basin basin;
+  evolve::BasinSettings settings;  // as measured, with the model and the grid
+  std::string summary;             // "period 2, max |lambda| ...: 10 of 441 starts converge, ..."
+  std::vector<std::filesystem::path> written;  // basin.csv, basin.json (with out)
+};
+
+// Failure::bad_request for a grid that does not parse; Failure::unsuccessful when the walker's
+// own walk has no orbit to converge to.
+BasinResult basin(const BasinRequest& request);
+
+}  // namespace pdw::commands

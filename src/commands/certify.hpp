@@ -1,0 +1,28 @@
+#pragma once
+// `pdw certify` as a function: is a walker's gait a fact (evolve::certify_walker: periodic in the
+// ODE walker, its orbit found, stable, the same in the exact model and at other settings), and
+// certificate.json when a folder is given.
+
+#include <filesystem>
+#include <vector>
+
+#include "commands/request.hpp"
+#include "evolve/certify.hpp"
+
+namespace pdw::commands {
+
+struct CertifyRequest {
+  WalkerInput walker;
+  evolve::CertifySettings settings;
+  std::filesystem::path out;  // folder for certificate.json; empty: none
+};
+
+struct CertifyResult {
+  evolve::Certificate certificate;  // its checks, verdict_line() and whether certified
+  std::vector<std::filesystem::path> written;
+};
+
+// A walker that is not certified is a result, not a failure: the caller reads `certified`.
+CertifyResult certify(const CertifyRequest& request);
+
+}  // namespace pdw::commands

@@ -1,0 +1,53 @@
+#include "commands/evolve.hpp"
+
+#include "commands/failure.hpp"
+#include "evolve/experiment_fields.hpp"
+#include "io/experiment_config_toml.hpp"
+#include "io/output_schema.hpp"
+#include "io/run_folder.hpp"
+#include "io/walker_file.hpp"
+#include "mpi/walker/mpi_launch.hpp"
+
+namespace pdw::commands {
+
+evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out, bool resume,
+                                  const EvolveProgress& progress) {
+  evolve::RunOptions options;
+  options.evaluator = mpi::mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
+  io::RunFolder folder(out);
+  options.resume = resume;
+  options.on_generation = progress.on_generation;
+  options.on_phase_end = progress.on_phase_end;
+  return evolve::run_evolution(config, folder, options);
+}
+
+EvolveResult evolve(const EvolveRequest& r, const EvolveProgress& progress) {
+  EvolveResult result;
+  evolve::ExperimentConfig& c = result.config = r.config.empty() ? evolve::paper_config() : io::load_experiment_config(r.config);
+  try {
+    for (const auto& f : r.fields) evolve::set_from_flag(c, f.key, f.flag, f.text);
+    evolve::validate(c);
+  } catch (const evolve::SettingError& e) {
+    bad_request(e.what());
+  }
+  if (!r.start_from.empty()) {
+    c.start_from.clear();
+    for (const std::filesystem::path path : r.start_from) {
+      const auto file = std::filesystem::absolute(path).lexically_normal();
+      c.start_from.push_back({file, io::load_walker_file(file).walker});
+    }
+  }
+  result.outcome = evolve_into(c, r.out, r.resume, progress);
+  result.best = r.out / io::schema::file::best_json;
+  return result;
+}
+
+std::string EvolveResult::verdict_line() const {
+  const evolve::EvolveOutcome& r = outcome;
+  return "best walker " + best.string() + " walks " + std::to_string(r.best_steps) + " steps" +
+         (r.robust ? " (passed the robustness check" : " (did NOT pass the robustness check") +
+         (config.certify.required ? (r.robust ? " and is certified" : " and the certificate") : "") +
+         (r.certificate ? "; " + r.certificate->verdict_line() : std::string()) + ")";
+}
+
+}  // namespace pdw::commands

@@ -1,0 +1,51 @@
+#pragma once
+// `pdw evolve` as a function: the paper's GA over the walker's genes (evolve::run_evolution) in an
+// output folder (io::RunFolder), checkpointed every generation, with its evaluations on the other
+// ranks under mpirun.  evolve_into is the part `pdw run` shares.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "evolve/evolution_run.hpp"
+#include "evolve/experiment_config.hpp"
+
+namespace pdw::commands {
+
+// A config key set from the command line, as typed: {"ga.population", "--population", "40"}.
+struct FieldText {
+  std::string key, flag, text;
+};
+
+struct EvolveRequest {
+  std::string config;                   // TOML, or a run's config.json; empty: the paper's values
+  std::vector<FieldText> fields;        // put over the config's values, in order
+  std::vector<std::string> start_from;  // walker files that seed the first population (replace walker.start_from)
+  std::filesystem::path out = "evolve-out";
+  bool resume = false;                  // continue from out/checkpoint.json
+};
+
+// What an evolution says while it runs: after each generation, and at the end of each phase.
+struct EvolveProgress {
+  std::function<void(const evolve::GenerationProgress&)> on_generation;
+  std::function<void(const std::string& phase)> on_phase_end;
+};
+
+struct EvolveResult {
+  evolve::ExperimentConfig config;      // as run
+  evolve::EvolveOutcome outcome;
+  std::filesystem::path best;           // out/best.json
+  // "best walker out/best.json walks 40 steps (passed the robustness check ...)"
+  std::string verdict_line() const;
+};
+
+// Failure::bad_request for a field's text its key does not accept, or a config the fields make
+// invalid, naming the flag; a bad config file or start walker fails as its reader says.
+EvolveResult evolve(const EvolveRequest& request, const EvolveProgress& progress = {});
+
+// `config`'s evolution in folder `out`, on the MPI ranks when under mpirun.
+evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out, bool resume,
+                                  const EvolveProgress& progress);
+
+}  // namespace pdw::commands

@@ -1,0 +1,46 @@
+#if defined(PDW_HAS_RENDER)
+#include "commands/render.hpp"
+
+#include "commands/failure.hpp"
+#include "core/pixel_size.hpp"
+#include "io/walker_file.hpp"
+
+namespace pdw::commands {
+
+void make_video(const render::VideoJob& job, const VideoOutput& output) {
+  std::ostream null(nullptr);
+  const std::function<render::FrameProgress(const std::string&)> frames =
+      output.frames ? output.frames : [](const std::string&) { return render::FrameProgress{}; };
+  try {
+    render::make_video(job, frames, output.wrote ? *output.wrote : null, output.simulated ? *output.simulated : null);
+  } catch (const render::NoCompleteStep& e) {
+    unsuccessful(e.what());
+  }
+}
+
+void render_walker(const RenderRequest& r, const VideoOutput& output, const Note& note) {
+  render::VideoJob job = r.job;
+  const auto size = parse_pixel_size(r.size);
+  if (!size) bad_request("--size " + r.size + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+  job.render.width = size->width;
+  job.render.height = size->height;
+  if (r.camera == "fixed") job.render.camera.mode = render::CameraMode::fixed;
+  else if (r.camera != "follow") bad_request("--camera " + r.camera + ": expected follow or fixed");
+  job.render.shadow = r.shadow;
+  job.render.overlay = r.overlay;
+  try {
+    render::check_video_job(job);
+    const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+    for (const auto& w : file.warnings) say(note, "warning: " + w);
+    job.walker_name = r.walker.file;
+    job.walker = file.walker;
+  } catch (const render::VideoJobError& e) {
+    bad_request(e.what());
+  } catch (const io::WalkerFileError& e) {
+    bad_request(e.what());
+  }
+  make_video(job, output);
+}
+
+}  // namespace pdw::commands
+#endif  // PDW_HAS_RENDER

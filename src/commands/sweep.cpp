@@ -1,0 +1,128 @@
+#include "commands/sweep.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "analysis/periodicity.hpp"
+#include "commands/failure.hpp"
+#include "io/gait_files.hpp"
+#include "io/mechanism_file.hpp"
+#include "io/output_schema.hpp"
+#include "io/slope_range.hpp"
+#include "io/sweep_files.hpp"
+#include "io/walker_file.hpp"
+
+namespace pdw::commands {
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { bad_request("pdw sweep: " + what); }
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A model to sweep, and what sweep.json echoes of it.
+struct Model {
+  evolve::SweepModel sweep;
+  nlohmann::json source;
+};
+
+double choose_start(const SweepRequest& r, const std::vector<double>& slopes, double own) {
+  const double s = r.start_slope.value_or(own < slopes.front() || own > slopes.back() ? slopes.front() : own);
+  if (s < slopes.front() || s > slopes.back())
+    bad("--start-slope " + str(s) + " lies outside --slopes [" + str(slopes.front()) + ", " + str(slopes.back()) + "]");
+  return s;
+}
+
+void check_walker_slopes(const SweepRequest& r, const std::vector<double>& slopes) {
+  for (double g : slopes)
+    if (!(g > -1.5 && g < 1.5)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range, expected |slope| < 1.5 rad");
+}
+
+Model simplest_model(const SweepRequest& r, const std::vector<double>& slopes) {
+  for (double g : slopes)
+    if (!(g > 0.0 && g < 0.1)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
+  const double own = std::clamp(evolve::simplest_own_slope, slopes.front(), slopes.back());
+  Model m{evolve::simplest_sweep_model(choose_start(r, slopes, own), slopes.front()), {}};
+  m.source = io::simplest_sweep_source(m.sweep.start.slope);
+  return m;
+}
+
+Model ode_model(const SweepRequest& r, const std::vector<double>& slopes) {
+  check_walker_slopes(r, slopes);
+  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+  Model m{evolve::ode_sweep_model(file.walker, r.sim, choose_start(r, slopes, file.walker.slope), slopes.front(), r.walk_steps), {}};
+  m.source = io::walker_sweep_source(io::walker_gait_source(r.walker.file, file.walker, r.sim), m.sweep.start.slope, r.walk_steps,
+                                     "finite_differences");
+  return m;
+}
+
+Model kneed_model(const SweepRequest& r, const std::vector<double>& slopes) {
+  check_walker_slopes(r, slopes);
+  if (r.overrides.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
+  const io::KneedWalkerFile file = io::load_kneed_walker_file(r.walker.file, r.walker.allow_out_of_range);
+  const evolve::KneedWalker walker = io::kneed_walker(file);
+  Model m{evolve::kneed_sweep_model(walker, choose_start(r, slopes, file.mechanism.slope), slopes.front(), r.walk_steps), {}};
+  m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
+  m.source = io::walker_sweep_source(io::kneed_gait_source(r.walker.file, file, walker.settings), m.sweep.start.slope, r.walk_steps,
+                                     "exact");
+  return m;
+}
+
+Model model_of(const SweepRequest& r, const std::vector<double>& slopes) {
+  if (!r.walker.file.empty()) {
+    if (r.model == "simplest") bad("give a WALKER.json or --model simplest, not both");
+    return r.model == "kneed" ? kneed_model(r, slopes) : ode_model(r, slopes);
+  }
+  if (r.model == "simplest") return simplest_model(r, slopes);
+  if (!r.model.empty()) bad("--model " + r.model + " sweeps a walker: give its WALKER.json");
+  bad("give a WALKER.json or --model simplest (got --model '" + r.model + "')");
+}
+
+}  // namespace
+
+SweepOutcome sweep(const SweepRequest& r, const Note& note) {
+  io::SlopeRange range;
+  try {
+    range = io::parse_slope_range(r.slopes);
+  } catch (const io::SlopeRangeError& e) {
+    bad(std::string("--slopes ") + e.what());
+  }
+  // Period k shows in max(tail_steps, 2k) k-step comparisons: fewer kept steps than period 1 needs
+  // would call every gait "not settled".
+  const int fewest = analysis::tail_comparisons(1, analysis::AnalysisSettings{}) + 1;
+  if (r.overrides.kept && *r.overrides.kept < fewest)
+    bad("--steps " + std::to_string(*r.overrides.kept) + ": too few to tell a period, expected >= " + std::to_string(fewest) +
+        " (period k needs max(" + std::to_string(fewest - 1) + ", 2k) + k)");
+  SweepOutcome o;
+  o.settings = r.settings;
+  // Continuation steps no longer in slope than the grid, so the branches are as fine as the diagram.
+  const double span = range.slopes.back() - range.slopes.front();
+  o.settings.continuation.max_slope_step = range.step > 0 ? range.step : std::max(span, 1e-4);
+  Model m;
+  try {
+    m = model_of(r, range.slopes);
+    evolve::configure_sweep(m.sweep, r.overrides, o.settings);
+    std::ostringstream start;
+    start << range.slopes.size() << " slopes " << range.slopes.front() << " .. " << range.slopes.back()
+          << ", period-1 orbit from slope " << m.sweep.start.slope;
+    say(note, start.str());
+    o.result = analysis::sweep_slopes(m.sweep.family, range.slopes, m.sweep.start, o.settings);
+  } catch (const analysis::NoOrbitAtStart& e) {
+    unsuccessful(std::string("pdw sweep: ") + e.what());
+  }
+  o.warnings = m.sweep.warnings;
+  o.report = io::sweep_report(o.result);
+  const io::SweepContext context{m.source, io::slopes_json(range), m.sweep.coordinates, m.sweep.warnings};
+  o.sweep = io::sweep_json(o.result, o.settings, context);
+  if (!r.out.empty()) {
+    io::write_sweep_files(r.out, o.result, o.settings, context);
+    namespace file = io::schema::file;
+    o.written = {r.out / file::sweep_json, r.out / file::sweep_csv};
+  }
+  return o;
+}
+
+}  // namespace pdw::commands
