@@ -92,8 +92,7 @@ void simplest() {
 
 void kneed(const std::string& file) {
   const pdw::io::KneedWalkerFile w = pdw::io::load_kneed_walker_file(file);
-  pdw::evolve::KneedWalker walker{w.mechanism, w.start, {}};
-  walker.settings.ignore_mid_stance_scuff = w.ignore_mid_stance_scuff;
+  const pdw::evolve::KneedWalker walker = pdw::io::kneed_walker(w);  // as pdw sweep --model kneed builds it
   std::printf("\nexact model (kneed) of %s, slopes 0.05..0.30 step 0.0025 (101), exact Jacobians\n", file.c_str());
   SweepSettings s;  // as pdw sweep WALKER.json --model kneed sets them
   s.continuation.max_slope_step = 0.0025;

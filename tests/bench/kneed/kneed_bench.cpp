@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_kneed: %s has no genes: the ODE baseline needs a gene walker\n", path.c_str());
     return 2;
   }
-  const evolve::KneedWalker walker{file.mechanism, file.start, {}};
+  const evolve::KneedWalker walker = io::kneed_walker(file);  // as pdw analyse --model kneed builds it
   const analysis::StrideMap exact = evolve::kneed_section_map(walker), exact_jacobian = evolve::kneed_section_jacobian(walker);
   SimSettings sim;
   sim.dt = 0.001;
