@@ -10,7 +10,7 @@
 namespace pdw::commands {
 
 struct VideoOutput {
-  // For each output ("gait.mp4", "frames"), a function told (frames done, frames in all).
+  // For each output ("render OUT.mp4", "frames DIR"), a function told (frames done, frames in all).
   std::function<std::function<void(long done, long total)>(const std::string& what)> frames;
   std::ostream* wrote = nullptr;      // "wrote gait.mp4 (...)", "took 3.2 s"
   std::ostream* simulated = nullptr;  // "simulated 10 time units, 12 steps", blank-frame notes

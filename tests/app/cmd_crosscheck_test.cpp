@@ -15,7 +15,7 @@ using pdw_test::pdw;
 
 const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 
-TEST(CrosscheckCommand, AMechanismFileIsRefusedNamingTheFile) {
+TEST(CmdCrosscheck, AMechanismFileIsRefusedNamingTheFile) {
   const CommandRun r = pdw("crosscheck " + walkers + "slope0.05-push.json " + walkers + "compass-gait.json");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("compass-gait.json"), std::string::npos) << r.output;
@@ -23,7 +23,7 @@ TEST(CrosscheckCommand, AMechanismFileIsRefusedNamingTheFile) {
   EXPECT_EQ(r.output.find("order in dt"), std::string::npos) << "nothing is computed before every file is read: " << r.output;
 }
 
-TEST(CrosscheckCommand, BadTimeStepsAndFrictionAreRefused) {
+TEST(CmdCrosscheck, BadTimeStepsAndFrictionAreRefused) {
   CommandRun r = pdw("crosscheck " + walkers + "slope0.05-push.json --dts 0.001,0");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--dts: crosscheck: time step 0 is not a finite number > 0"), std::string::npos) << r.output;
@@ -35,7 +35,7 @@ TEST(CrosscheckCommand, BadTimeStepsAndFrictionAreRefused) {
   EXPECT_NE(r.output.find("--coulomb-friction = -1: expected a number in [0, 1e+09]"), std::string::npos) << r.output;
 }
 
-TEST(CrosscheckCommand, WritesItsFilesWithTheSettingsEchoed) {
+TEST(CmdCrosscheck, WritesItsFilesWithTheSettingsEchoed) {
   const auto dir = pdw_test::scratch("pdw_crosscheck_out");
   std::filesystem::remove_all(dir);
   const CommandRun r = pdw("crosscheck " + walkers + "slope0.05-push.json --dts 0.002,0.001 --out " + dir.string());
