@@ -22,7 +22,7 @@ struct BasinRequest {
 struct BasinResult {
   evolve::Basin basin;
   evolve::BasinSettings settings;  // as measured, with the model and the grid
-  std::string summary;             // "period 2, max |lambda| ...: 10 of 441 starts converge, ..."
+  std::string summary;             // "orbit: period 1, max |λ| 0.422; 4 starts: 1 converged, 0 another gait, 3 fell; ..."
   std::vector<std::filesystem::path> written;  // basin.csv, basin.json (with out)
 };
 
