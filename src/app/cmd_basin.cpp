@@ -3,12 +3,13 @@
 // commands::basin; this file defines the flags and reports (basin.csv, basin.json).
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
+#include "app/terminal.hpp"
 #include "commands/basin.hpp"
 
 namespace {
 
 void run_basin(const pdw::commands::BasinRequest& request) {
-  const auto b = pdw::commands::basin(request);
+  const auto b = pdw::commands::basin(request, pdw::app::note_printer("pdw basin"));
   if (!b.written.empty())
     std::cerr << "pdw basin: wrote " << b.written[0].string() << ", " << b.written[1].filename().string() << "\n";
   std::cout << "pdw basin: " << request.walker.file << " (" << request.model << "): " << b.summary << "\n";

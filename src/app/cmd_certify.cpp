@@ -3,12 +3,13 @@
 // With --out, DIR/certificate.json.
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
+#include "app/terminal.hpp"
 #include "commands/certify.hpp"
 
 namespace {
 
 void run_certify(const pdw::commands::CertifyRequest& request) {
-  const auto& [c, written] = pdw::commands::certify(request);
+  const auto& [c, written] = pdw::commands::certify(request, pdw::app::note_printer("pdw certify"));
   for (const auto& check : c.checks) std::cout << (check.passed ? "  pass  " : "  FAIL  ") << check.name << ": " << check.detail << "\n";
   for (const auto& f : written) std::cerr << "pdw certify: wrote " << f.string() << "\n";
   std::cout << "pdw certify: " << request.walker.file << ": " << c.verdict_line() << "\n";

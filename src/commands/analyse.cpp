@@ -1,12 +1,11 @@
 #include "commands/analyse.hpp"
 
 #include "commands/failure.hpp"
+#include "commands/walker_input.hpp"
 #include "evolve/config_field.hpp"
 #include "evolve/gait_walks.hpp"
 #include "io/gait_files.hpp"
-#include "io/mechanism_file.hpp"
 #include "io/output_schema.hpp"
-#include "io/walker_file.hpp"
 
 namespace pdw::commands {
 namespace {
@@ -28,7 +27,7 @@ Walk simplest_walk(const AnalyseRequest& r) {
 }
 
 Walk ode_walk(const AnalyseRequest& r, const Note& note) {
-  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+  const io::WalkerFile file = read_walker(r.walker, note);
   evolve::WalkerGaitWalk walk = evolve::ode_gait_walk(file.walker, r.sim, r.steps, r.full_state);
   if (walk.because == evolve::CoordinatesBecause::knee_released)
     say(note, "the heel strikes release the stance knee: analysing the full state (8 coordinates)");
@@ -39,8 +38,7 @@ Walk ode_walk(const AnalyseRequest& r, const Note& note) {
 }
 
 Walk kneed_walk(const AnalyseRequest& r, const Note& note) {
-  const io::KneedWalkerFile file = io::load_kneed_walker_file(r.walker.file, r.walker.allow_out_of_range);
-  for (const auto& w : file.warnings) say(note, "warning: " + w);
+  const io::KneedWalkerFile file = read_kneed_walker(r.walker, note);
   const evolve::KneedWalker walker = io::kneed_walker(file);
   return {evolve::kneed_gait_walk(walker, r.steps), io::kneed_gait_source(r.walker.file, file, walker.settings)};
 }

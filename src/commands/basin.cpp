@@ -4,7 +4,7 @@
 #include "io/basin_files.hpp"
 #include "io/output_schema.hpp"
 #include "io/slope_range.hpp"
-#include "io/walker_file.hpp"
+#include "commands/walker_input.hpp"
 
 namespace pdw::commands {
 namespace {
@@ -19,8 +19,8 @@ std::vector<double> grid(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
-BasinResult basin(const BasinRequest& r) {
-  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+BasinResult basin(const BasinRequest& r, const Note& note) {
+  const io::WalkerFile file = read_walker(r.walker, note);
   BasinResult result;
   evolve::BasinSettings& s = result.settings = r.settings;
   s.model = r.model == "ode" ? evolve::BasinModel::ode : evolve::BasinModel::exact;

@@ -28,6 +28,7 @@ struct BasinResult {
 
 // Failure::bad_request for a grid that does not parse; Failure::unsuccessful when the walker's
 // own walk has no orbit to converge to.
-BasinResult basin(const BasinRequest& request);
+// Notes: the walker file's warnings.
+BasinResult basin(const BasinRequest& request, const Note& note = {});
 
 }  // namespace pdw::commands

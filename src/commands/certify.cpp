@@ -2,12 +2,12 @@
 
 #include "io/certificate_json.hpp"
 #include "io/output_schema.hpp"
-#include "io/walker_file.hpp"
+#include "commands/walker_input.hpp"
 
 namespace pdw::commands {
 
-CertifyResult certify(const CertifyRequest& r) {
-  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
+CertifyResult certify(const CertifyRequest& r, const Note& note) {
+  const io::WalkerFile file = read_walker(r.walker, note);
   CertifyResult result{evolve::certify_walker(file.walker, r.settings), {}};
   if (!r.out.empty()) {
     io::write_certificate(r.out, result.certificate);

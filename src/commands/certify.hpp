@@ -23,6 +23,7 @@ struct CertifyResult {
 };
 
 // A walker that is not certified is a result, not a failure: the caller reads `certified`.
-CertifyResult certify(const CertifyRequest& request);
+// Notes: the walker file's warnings.
+CertifyResult certify(const CertifyRequest& request, const Note& note = {});
 
 }  // namespace pdw::commands

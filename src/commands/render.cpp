@@ -2,8 +2,8 @@
 #include "commands/render.hpp"
 
 #include "commands/failure.hpp"
+#include "commands/walker_input.hpp"
 #include "core/pixel_size.hpp"
-#include "io/walker_file.hpp"
 
 namespace pdw::commands {
 
@@ -30,8 +30,7 @@ void render_walker(const RenderRequest& r, const VideoOutput& output, const Note
   job.render.overlay = r.overlay;
   try {
     render::check_video_job(job);
-    const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
-    for (const auto& w : file.warnings) say(note, "warning: " + w);
+    const io::WalkerFile file = read_walker(r.walker, note);
     job.walker_name = r.walker.file;
     job.walker = file.walker;
   } catch (const render::VideoJobError& e) {

@@ -54,6 +54,7 @@ Model ode_model(const SweepRequest& r, const std::vector<double>& slopes) {
   check_walker_slopes(r, slopes);
   const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
   Model m{evolve::ode_sweep_model(file.walker, r.sim, choose_start(r, slopes, file.walker.slope), slopes.front(), r.walk_steps), {}};
+  m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
   m.source = io::walker_sweep_source(io::walker_gait_source(r.walker.file, file.walker, r.sim), m.sweep.start.slope, r.walk_steps,
                                      "finite_differences");
   return m;
