@@ -1,5 +1,6 @@
 # The suite's run of the core libraries under AddressSanitizer + UndefinedBehaviorSanitizer: a build
-# of its own (BUILD/sanitize-core, -O0, a unity build) of the libraries that need neither ODE nor
+# of its own (BUILD/sanitize-address-core, -O0, a unity build: the tree `scripts/sanitize address
+# --core` uses by default, so a run by hand reuses it) of the libraries that need neither ODE nor
 # the renderer, the tests of core, model, ga and io and the file parsers' fuzz short runs
 # (`scripts/sanitize address --core`), so `ctest` and CI catch memory errors and undefined
 # behaviour in every file reader and writer.  Cold it costs about 5 CPU-minutes, 2.5 minutes of
@@ -12,6 +13,6 @@ endif()
 add_test(NAME Sanitizers.AddressUndefinedCore COMMAND ${PDW_SOURCE_ROOT}/scripts/sanitize address --core)
 # It builds on every core (scripts/sanitize runs nproc jobs), so ctest runs nothing beside it.
 set_tests_properties(Sanitizers.AddressUndefinedCore PROPERTIES
-  ENVIRONMENT "PDW_SANITIZE_TREE=${CMAKE_BINARY_DIR}/sanitize-core"
+  ENVIRONMENT "PDW_SANITIZE_TREE=${CMAKE_BINARY_DIR}/sanitize-address-core"
   PROCESSORS 2
   TIMEOUT 1800)
