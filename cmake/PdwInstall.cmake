@@ -81,6 +81,12 @@ function(pdw_install_library target)
   endforeach()
   list(APPEND interface "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
   set_property(TARGET ${target} PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${interface}")
+  # A sanitizer build's libraries: whoever compiles against them and links them needs the same
+  # -fsanitize flag (the tree's own programs have it from cmake/Sanitizers.cmake).
+  if(PDW_SANITIZE_FLAGS)
+    target_compile_options(${target} INTERFACE ${PDW_SANITIZE_FLAGS})
+    target_link_options(${target} INTERFACE ${PDW_SANITIZE_FLAGS})
+  endif()
   install(TARGETS ${target} EXPORT ${ARG_EXPORT_SET}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -142,6 +148,10 @@ function(pdw_install_package)
           DESTINATION ${PDW_INSTALL_CMAKEDIR})
 
   _pdw_link_flags(PDW_PC_LIBS)
+  list(JOIN PDW_SANITIZE_FLAGS " " PDW_PC_SANITIZE)
+  if(PDW_PC_SANITIZE)
+    string(PREPEND PDW_PC_SANITIZE " ")
+  endif()
   set(PDW_PC_REQUIRES "eigen3 ode nlohmann_json tomlplusplus")
   if(PDW_PACKAGE_HAS_MPI)
     set(PDW_PC_REQUIRES "${PDW_PC_REQUIRES} ompi-cxx")

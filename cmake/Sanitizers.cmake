@@ -21,6 +21,12 @@ if(_pdw_sanitize_flags)
   add_compile_options(${_pdw_sanitize_flags} -fno-omit-frame-pointer)
   add_link_options(${_pdw_sanitize_flags})
 endif()
+# What a program using the installed libraries of this build needs (cmake/PdwInstall.cmake): the
+# sanitizer's runtime, and the same headers' code (Eigen allocates differently under
+# -fsanitize=address, so a matrix made inside the library and freed in an unsanitized caller is a
+# bad free).
+set(PDW_SANITIZE_FLAGS ${_pdw_sanitize_flags})
+list(FILTER PDW_SANITIZE_FLAGS INCLUDE REGEX "^-fsanitize=")
 
 # The runtime options every sanitized process needs (halt on the first finding, the suppressions of
 # tests/sanitizers/) are compiled into each executable as the sanitizer runtimes' default-options

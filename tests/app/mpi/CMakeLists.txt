@@ -6,3 +6,8 @@ endif()
 add_test(NAME app.MpiEvolve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_evolve.sh $<TARGET_FILE:pdw> ${PDW_SOURCE_ROOT}
                                     ${CMAKE_BINARY_DIR}/mpi_evolve_test ${PDW_MPIRUN})
 set_tests_properties(app.MpiEvolve PROPERTIES TIMEOUT 300)
+# Under ASan, leak stacks taken with the slow unwinder reach Open MPI's libraries through its
+# plugins, so tests/sanitizers/lsan.supp can name them.
+if(PDW_SANITIZE STREQUAL "address")
+  set_tests_properties(app.MpiEvolve PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+endif()
