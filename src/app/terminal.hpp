@@ -17,15 +17,16 @@
 
 namespace pdw::app {
 
-// "PREFIX: warning: W" on stderr for each warning (PREFIX empty: "warning: W").
-inline void print_warnings(const std::string& prefix, const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) std::cerr << prefix << (prefix.empty() ? "" : ": ") << "warning: " << w << "\n";
-}
-
 // A command's notes (commands/request.hpp) as "PREFIX: NOTE" lines on stderr, as they come (no
 // prefix: the note alone).
 inline commands::Note note_printer(const std::string& prefix) {
   return [prefix](const std::string& line) { std::cerr << prefix << (prefix.empty() ? "" : ": ") << line << "\n"; };
+}
+
+// "PREFIX: warning: W" on stderr for each warning, as note_printer says it.
+inline void print_warnings(const std::string& prefix, const std::vector<std::string>& warnings) {
+  const commands::Note note = note_printer(prefix);
+  for (const auto& w : warnings) note("warning: " + w);
 }
 
 // "A, B, C": the files a command wrote.

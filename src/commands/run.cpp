@@ -26,19 +26,20 @@ namespace file = io::schema::file;
 // The job, every setting checked.
 struct Job {
   RunRequest r;
+  std::filesystem::path config_file;  // the --config, or the shipped quick.toml
   evolve::ExperimentConfig config;
   render::VideoJob video;  // gait.mp4, at the asked size and length
 };
 
 Job prepare(const RunRequest& r) {
-  Job job{r, {}, {}};
+  Job job{r, run_config_file(r.config), {}, {}};
   const auto size = parse_pixel_size(r.size);
   if (!size) bad_request("--size = " + r.size + ": expected WIDTHxHEIGHT, e.g. 960x540");
   job.video.render.width = size->width;
   job.video.render.height = size->height;
   job.video.seconds = r.video_seconds;
   job.video.mp4 = (r.out / file::gait_mp4).string();
-  job.config = io::load_experiment_config(run_config_file(r.config));
+  job.config = io::load_experiment_config(job.config_file);
   fs::create_directories(r.out);
   if (r.no_video) return job;
 #if defined(PDW_HAS_RENDER)
@@ -108,7 +109,7 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   const Job job = prepare(r);
   RunResult result;
   result.dir = r.out;
-  result.config = run_config_file(r.config);
+  result.config = job.config_file;
   say_stage(p, 1, "evolve (" + result.config.string() + ")");
   const auto evolved = evolve_into(job.config, r.out, r.resume, p.evolve);
   const std::string best = (r.out / file::best_json).string();

@@ -5,6 +5,7 @@
 
 #include "analysis/periodicity.hpp"
 #include "commands/failure.hpp"
+#include "core/number_text.hpp"
 #include "io/gait_files.hpp"
 #include "io/mechanism_file.hpp"
 #include "io/output_schema.hpp"
@@ -17,11 +18,8 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { bad_request("pdw sweep: " + what); }
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// As messages always gave slopes: 6 significant digits.
+std::string str(double v) { return significant_text(v, 6); }
 
 // A model to sweep, and what sweep.json echoes of it.
 struct Model {
