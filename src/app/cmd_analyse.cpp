@@ -1,12 +1,13 @@
 // `pdw analyse`: a walk in, its gait out (gait.json, return_map.csv); the work is
 // commands::analyse.  This file defines the flags and prints the result.
 //   pdw analyse --model simplest --slope G [--steps N] [--out DIR] [--assert-periodic]
-//   pdw analyse WALKER.json [--steps N] [--out DIR] [--assert-periodic]   (the ODE walker)
-//   pdw analyse WALKER.json --model kneed [...]   (the exact model, exact Jacobian)
+//   pdw analyse WALKER.json [--steps N] [--out DIR] [--assert-periodic]   (the file's own model)
+//   pdw analyse GENE_WALKER.json --model kneed [...]   (a gene walker in the exact model, exact Jacobian)
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/analyse.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -27,10 +28,11 @@ void add_analyse(CLI::App& app) {
   auto o = std::make_shared<pdw::commands::AnalyseRequest>();
   auto assert_periodic = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("analyse", "Analyse a gait: period, transient, return maps, Floquet multipliers");
-  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON) to simulate and analyse");
+  cmd->footer("Models (the walker file's 'model', or what its content implies): " + pdw::models::models_help());
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON) to simulate and analyse, by its own model");
   cmd->add_option("--model", o->model,
-                  "With a walker file: ode (the ODE walker, default) or kneed (the exact planar model, exact "
-                  "Jacobian); without one: simplest (the reference model)")
+                  "With a gene walker file: ode (the ODE walker, default) or kneed (the exact planar model, exact "
+                  "Jacobian); without a file: simplest (the reference model)")
       ->check(CLI::IsMember({"simplest", "ode", "kneed"}));
   add_setting_flag(*cmd, "--slope", o->slope, number_setting(0, 0.1, "rad", "Slope gamma of the simplest walking model, 0 < G < 0.1"));
   add_setting_flag(*cmd, "--steps", o->steps, integer_setting(1, 10000000, "steps", "Steps to simulate"));

@@ -5,6 +5,7 @@
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/basin.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -12,7 +13,7 @@ void run_basin(const pdw::commands::BasinRequest& request) {
   const auto b = pdw::commands::basin(request, pdw::app::note_printer("pdw basin"));
   if (!b.written.empty())
     std::cerr << "pdw basin: wrote " << b.written[0].string() << ", " << b.written[1].filename().string() << "\n";
-  std::cout << "pdw basin: " << request.walker.file << " (" << request.model << "): " << b.summary << "\n";
+  std::cout << "pdw basin: " << request.walker.file << " (" << b.model << "): " << b.summary << "\n";
 }
 
 void add_basin(CLI::App& app) {
@@ -22,7 +23,10 @@ void add_basin(CLI::App& app) {
   pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON, with genes)")->required();
   cmd->add_option("--theta", o->theta, "Initial leg angles A:B:STEP (rad), as --slopes of pdw sweep")->required();
   cmd->add_option("--push", o->push, "Initial pushes A:B:STEP (rad per time unit)")->required();
-  cmd->add_option("--model", o->model, "kneed (the exact model, default) or ode")->check(CLI::IsMember({"kneed", "ode"}));
+  cmd->add_option("--model", o->model, "kneed (the exact model, default) or ode (the ODE walker)")->check(CLI::IsMember({"kneed", "ode"}));
+  cmd->footer("Models: gene walkers only (the grid is over the theta gene and the initial push), in the exact model "
+              "(mechanism) or the ODE walker (ode_walker); a file of another model (" + pdw::models::models_help() +
+              ") is refused, saying so.");
   add_setting_flag(*cmd, "--steps", o->settings.steps, integer_setting(1, 100000, "steps", "Strides walked from each start"));
   add_setting_flag(*cmd, "--tolerance", o->settings.tolerance,
                    pdw::app::number_setting(1e-15, 1, "section units", "Distance to the orbit that counts as converged"));

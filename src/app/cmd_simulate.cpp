@@ -5,6 +5,7 @@
 #include "app/terminal.hpp"
 #include "commands/simulate.hpp"
 #include "io/sim_outputs.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -12,14 +13,15 @@ void run_simulate(const pdw::commands::SimulateRequest& request) {
   const auto s = pdw::commands::simulate(request);
   pdw::app::print_warnings("pdw simulate", s.warnings);
   if (request.out.empty()) std::cout << s.summary.dump(2) << "\n";
-  else std::cout << "pdw simulate: " << pdw::io::simulation_line(s.walk) << "; wrote " << s.written[0].string() << ", "
+  else std::cout << "pdw simulate: " << pdw::io::simulation_line(s.walk.outcome, s.walk.steps, s.walk.time, s.walk.reason) << "; wrote " << s.written[0].string() << ", "
                  << s.written[1].filename().string() << ", " << s.written[2].filename().string() << "\n";
 }
 
 void add_simulate(CLI::App& app) {
   using pdw::app::add_setting_flag, pdw::app::number_setting, pdw::app::integer_setting;
   auto o = std::make_shared<pdw::commands::SimulateRequest>();
-  auto* cmd = app.add_subcommand("simulate", "Simulate a walker file from its initial condition to an outcome");
+  auto* cmd = app.add_subcommand("simulate", "Simulate a walker file from its initial condition to an outcome, by its own model");
+  cmd->footer("Models (the walker file's 'model', or what its content implies): " + pdw::models::models_help());
   pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON), e.g. assets/walkers/paper-table1.json")
       ->required()->check(CLI::ExistingFile);
   add_setting_flag(*cmd, "--steps", o->sim.max_steps, integer_setting(0, 10000000, "steps", "Stop after this many heel strikes (0 = no step limit)"));
@@ -29,10 +31,9 @@ void add_simulate(CLI::App& app) {
   cmd->add_option("--out", o->out, "Write summary.json, trajectory.csv and events.csv into this folder (without it the summary is printed)");
   add_setting_flag(*cmd, "--sample-interval", o->sample_interval, number_setting(1e-6, 1e6, "time units", "Time between trajectory.csv rows"));
   cmd->add_option("--model", o->model,
-                  "ode: the ODE walker (default); kneed: the exact planar model (--dt and --plain-stepping do "
-                  "not apply; it also takes walker files that describe a general mechanism)")
-      ->check(CLI::IsMember({"ode", "kneed"}))
-      ->capture_default_str();
+                  "A gene walker's model: ode (the ODE walker, default) or kneed (the exact planar model; --dt and "
+                  "--plain-stepping do not apply).  Any other walker file has one model, its own")
+      ->check(CLI::IsMember({"ode", "kneed"}));
   cmd->callback([o] { run_simulate(*o); });
 }
 

@@ -1,12 +1,13 @@
 // `pdw sweep`: bifurcation diagrams in the slope (sweep.json, sweep.csv and the figures); the work
 // is commands::sweep.  This file defines the flags, prints the result and draws the figures.
 //   pdw sweep --model simplest --slopes A:B:STEP [--out DIR]
-//   pdw sweep WALKER.json --slopes A:B:STEP [--model kneed|ode] [--out DIR]
+//   pdw sweep WALKER.json --slopes A:B:STEP [--model kneed|ode] [--out DIR]   (the file's own model)
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/sweep.hpp"
 #include "commands/plot.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -37,9 +38,10 @@ void add_sweep(CLI::App& app) {
   auto o = std::make_shared<pdw::commands::SweepRequest>();
   auto no_plot = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("sweep", "Bifurcation diagram in the slope: continued orbits, flips, folds, brute force");
-  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON) to sweep");
+  cmd->footer("Models (the walker file's 'model', or what its content implies): " + pdw::models::models_help());
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON) to sweep, by its own model");
   cmd->add_option("--model", o->model,
-                  "simplest: the simplest walking model; with a walker file: ode (the ODE walker, default) or kneed "
+                  "simplest: the simplest walking model; with a gene walker file: ode (the ODE walker, default) or kneed "
                   "(the exact planar model, exact Jacobians)")
       ->check(CLI::IsMember({"simplest", "ode", "kneed"}));
   cmd->add_option("--slopes", o->slopes, "Slopes: A:B:STEP, A:B:nN (N evenly spaced), G, or G1,G2,... [rad]")->required();

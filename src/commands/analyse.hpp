@@ -1,8 +1,9 @@
 #pragma once
 // `pdw analyse` as a function: a walk in, its gait out (period, transient, fixed point, Floquet
 // multipliers, verdict), and gait.json and return_map.csv when a folder is given.  The walk is the
-// simplest walking model near its period-1 gait (no walker file), the ODE walker of a gene walker
-// file, or the exact model (kneed) of a walker file, with its exact Jacobian.
+// simplest walking model near its period-1 gait (no walker file), or a walker file's own model
+// (models/registry.hpp: a rimless wheel, a mechanism in the exact model, a gene walker in the ODE
+// walker or, with --model kneed, the exact model), with its exact Jacobian where it has one.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,7 @@ namespace pdw::commands {
 
 struct AnalyseRequest {
   WalkerInput walker;            // no file: the simplest walking model
-  std::string model;             // "simplest" (no file), "ode" or "kneed" (a file); empty: ode with a file
+  std::string model;             // "simplest" (no file); with a file: empty (its own model), or "ode" / "kneed" for a gene walker
   std::string gait = "long";     // the simplest model's period-1 gait to start near: long or short
   double slope = 0.009;          // the simplest model's slope, 0 < slope < 0.1
   double perturbation = 1e-3;    // relative perturbation of the simplest model's start
@@ -32,6 +33,7 @@ struct AnalyseRequest {
 };
 
 struct AnalyseResult {
+  std::string model;                   // the model analysed (models::Model::name)
   analysis::GaitAnalysis report;
   nlohmann::json gait;                 // gait.json's document
   std::string roughness_table;         // with roughness: the table of the probe, else empty
@@ -39,7 +41,7 @@ struct AnalyseResult {
   std::vector<std::filesystem::path> written;  // gait.json, return_map.csv (with out)
 };
 
-// Notes: the kneed file's warnings ("warning: ..."), and that the ODE walker's walk is analysed
+// Notes: the walker file's warnings ("warning: ..."), and that the ODE walker's walk is analysed
 // on the full state when its heel strikes release the stance knee.  Failure::bad_request for a
 // request that does not name one walk (a file with --model simplest, neither) or a slope outside
 // (0, 0.1).

@@ -20,14 +20,20 @@ std::vector<double> grid(const std::string& flag, const std::string& text) {
 }  // namespace
 
 BasinResult basin(const BasinRequest& r, const Note& note) {
-  const io::WalkerFile file = read_walker(r.walker, note);
+  // A gene walker in the exact model unless --model ode: the basin's default since it was written.
+  const auto model = open_model(r.walker, {.model = r.model, .gene_walker = "kneed", .sim = r.settings.sim}, note);
+  const std::optional<Walker> walker = model->genes();
+  if (!walker)
+    bad_request("pdw basin: " + r.walker.file + " is a " + model->name() + " walker: the basin's grid varies a gene walker's start "
+                "(its theta gene and initial push, section 4), which this model does not have; pdw basin takes gene walkers");
   BasinResult result;
   evolve::BasinSettings& s = result.settings = r.settings;
-  s.model = r.model == "ode" ? evolve::BasinModel::ode : evolve::BasinModel::exact;
+  s.model = model->name() == "ode_walker" ? evolve::BasinModel::ode : evolve::BasinModel::exact;
+  result.model = s.model == evolve::BasinModel::ode ? "ode" : "kneed";
   s.thetas = grid("--theta", r.theta);
   s.pushes = grid("--push", r.push);
   try {
-    result.basin = evolve::measure_basin(file.walker, s);
+    result.basin = evolve::measure_basin(*walker, s);
   } catch (const std::runtime_error& e) {
     unsuccessful("pdw basin: " + r.walker.file + ": " + e.what());
   }

@@ -1,7 +1,8 @@
 #pragma once
 // `pdw simulate` as a function: one walk of a walker file from its initial condition to its
-// outcome, by the ODE walker or the exact model (kneed), its summary, and summary.json,
-// trajectory.csv and events.csv when a folder is given.
+// outcome, by the file's own model (models/registry.hpp; a gene walker by the ODE walker, or the
+// exact model with --model kneed), its summary, and summary.json, trajectory.csv and events.csv
+// when a folder is given.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -10,27 +11,30 @@
 #include <vector>
 
 #include "commands/request.hpp"
+#include "models/model.hpp"
 #include "sim/simulate.hpp"
 
 namespace pdw::commands {
 
 struct SimulateRequest {
   WalkerInput walker;
-  std::string model = "ode";       // ode or kneed
+  std::string model;               // empty: the file's own; "ode" or "kneed" for a gene walker
   std::optional<double> seconds;   // simulated time limit (0 = none); unset: 60, or none when sim.max_steps is set
   double sample_interval = 0.01;   // time between trajectory rows (with out)
-  SimSettings sim;                 // its max_steps: the heel strikes to walk (0 = no limit)
+  SimSettings sim;                 // its max_steps: the heel strikes to walk (0 = no limit); the rest the ODE walker's
   std::filesystem::path out;       // folder for the three files; empty: none, no trajectory kept
 };
 
 struct SimulateResult {
-  SimResult walk;
+  std::string model;               // the model simulated (models::Model::name)
+  models::Trajectory walk;
   nlohmann::json summary;          // summary.json's document
   std::vector<std::string> warnings;  // the walker file's
   std::vector<std::filesystem::path> written;  // summary.json, trajectory.csv, events.csv (with out)
 };
 
-// Failure::bad_request when neither steps nor seconds would end the walk.
+// Failure::bad_request when neither steps nor seconds would end the walk; io::WalkerFileError for
+// a walker file that does not read (or a --model its model does not take).
 SimulateResult simulate(const SimulateRequest& request);
 
 }  // namespace pdw::commands

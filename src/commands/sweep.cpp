@@ -7,11 +7,11 @@
 #include "commands/failure.hpp"
 #include "core/number_text.hpp"
 #include "io/gait_files.hpp"
-#include "io/mechanism_file.hpp"
 #include "io/output_schema.hpp"
 #include "io/slope_range.hpp"
 #include "io/sweep_files.hpp"
-#include "io/walker_file.hpp"
+#include "models/registry.hpp"
+#include "models/simplest/simplest_model.hpp"
 
 namespace pdw::commands {
 namespace {
@@ -34,46 +34,34 @@ double choose_start(const SweepRequest& r, const std::vector<double>& slopes, do
   return s;
 }
 
-void check_walker_slopes(const SweepRequest& r, const std::vector<double>& slopes) {
-  for (double g : slopes)
-    if (!(g > -1.5 && g < 1.5)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range, expected |slope| < 1.5 rad");
-}
-
 Model simplest_model(const SweepRequest& r, const std::vector<double>& slopes) {
   for (double g : slopes)
     if (!(g > 0.0 && g < 0.1)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
   const double own = std::clamp(evolve::simplest_own_slope, slopes.front(), slopes.back());
-  Model m{evolve::simplest_sweep_model(choose_start(r, slopes, own), slopes.front()), {}};
-  m.source = io::simplest_sweep_source(m.sweep.start.slope);
-  return m;
+  const auto model = models::simplest::simplest_model(evolve::simplest_own_slope);
+  const double start = choose_start(r, slopes, own);
+  return {model->sweep_model(start, slopes.front(), r.walk_steps), model->sweep_source(start, r.walk_steps)};
 }
 
-Model ode_model(const SweepRequest& r, const std::vector<double>& slopes) {
-  check_walker_slopes(r, slopes);
-  const io::WalkerFile file = io::load_walker_file(r.walker.file, r.walker.allow_out_of_range);
-  Model m{evolve::ode_sweep_model(file.walker, r.sim, choose_start(r, slopes, file.walker.slope), slopes.front(), r.walk_steps), {}};
-  m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
-  m.source = io::walker_sweep_source(io::walker_gait_source(r.walker.file, file.walker, r.sim), m.sweep.start.slope, r.walk_steps,
-                                     "finite_differences");
-  return m;
-}
-
-Model kneed_model(const SweepRequest& r, const std::vector<double>& slopes) {
-  check_walker_slopes(r, slopes);
-  if (r.overrides.fd_step) bad("--fd-step: the exact model's Jacobian is exact, no finite differences to set");
-  const io::KneedWalkerFile file = io::load_kneed_walker_file(r.walker.file, r.walker.allow_out_of_range);
-  const evolve::KneedWalker walker = io::kneed_walker(file);
-  Model m{evolve::kneed_sweep_model(walker, choose_start(r, slopes, file.mechanism.slope), slopes.front(), r.walk_steps), {}};
-  m.sweep.warnings.insert(m.sweep.warnings.begin(), file.warnings.begin(), file.warnings.end());
-  m.source = io::walker_sweep_source(io::kneed_gait_source(r.walker.file, file, walker.settings), m.sweep.start.slope, r.walk_steps,
-                                     "exact");
+// A walker file's own model (or, for a gene walker, the one --model names).
+Model walker_model(const SweepRequest& r, const std::vector<double>& slopes) {
+  const auto model = models::open_walker_file(r.walker.file, {.model = r.model, .allow_out_of_range = r.walker.allow_out_of_range, .sim = r.sim});
+  for (double g : slopes)
+    if (!model->takes_slope(g)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range, expected " + model->slope_range());
+  if (r.overrides.fd_step && model->has_exact_jacobian())
+    bad(std::string("--fd-step: the ") + (model->name() == "mechanism" ? "exact model" : model->name()) +
+        "'s Jacobian is exact, no finite differences to set");
+  const double start = choose_start(r, slopes, model->slope());
+  Model m{model->sweep_model(start, slopes.front(), r.walk_steps), model->sweep_source(start, r.walk_steps)};
+  const std::vector<std::string> warnings = model->warnings();
+  m.sweep.warnings.insert(m.sweep.warnings.begin(), warnings.begin(), warnings.end());
   return m;
 }
 
 Model model_of(const SweepRequest& r, const std::vector<double>& slopes) {
   if (!r.walker.file.empty()) {
     if (r.model == "simplest") bad("give a WALKER.json or --model simplest, not both");
-    return r.model == "kneed" ? kneed_model(r, slopes) : ode_model(r, slopes);
+    return walker_model(r, slopes);
   }
   if (r.model == "simplest") return simplest_model(r, slopes);
   if (!r.model.empty()) bad("--model " + r.model + " sweeps a walker: give its WALKER.json");

@@ -1,7 +1,7 @@
 #pragma once
 // `pdw sweep` as a function: the bifurcation diagram of a model in the slope
 // (analysis::sweep_slopes), and sweep.json and sweep.csv when a folder is given.  This is where
-// the model is chosen (the simplest walking model, or a walker file's ODE walker or exact model),
+// the model is chosen (the simplest walking model, or a walker file's own model: models/registry.hpp),
 // its start and its slopes checked, and the flags' overrides put over the model's defaults.
 
 #include <filesystem>
@@ -19,7 +19,7 @@ namespace pdw::commands {
 
 struct SweepRequest {
   WalkerInput walker;                  // no file: --model simplest
-  std::string model;                   // "simplest" (no file), "ode" or "kneed" (a file); empty: ode
+  std::string model;                   // "simplest" (no file); with a file: empty (its own), or "ode" / "kneed" for a gene walker
   std::string slopes;                  // A:B:STEP, A:B:nN, G or G1,G2,... (io/slope_range.hpp)
   std::optional<double> start_slope;   // where the period-1 orbit is solved for; unset: the model's own
   evolve::SweepOverrides overrides;    // the model's numerical defaults replaced
@@ -40,7 +40,7 @@ struct SweepOutcome {
 
 // Notes the slopes and the start before the sweep.  Failure::bad_request for slopes that do not
 // parse or lie outside the model's range, a start outside the slopes, too few kept steps to tell a
-// period, --fd-step for the exact model, and a model without its walker file (or with one it
+// period, --fd-step for a model with an exact Jacobian, and a model without its walker file (or with one it
 // takes none); Failure::unsuccessful when there is no period-1 orbit at the start.
 SweepOutcome sweep(const SweepRequest& request, const Note& note = {});
 

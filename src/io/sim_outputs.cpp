@@ -54,6 +54,15 @@ std::string trajectory_csv(const std::vector<Sample>& samples) {
   return out;
 }
 
+std::string trajectory_csv(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows) {
+  std::string out;
+  for (const auto& c : columns) out.append(out.empty() ? "" : ",").append(c);
+  out += '\n';
+  for (const auto& row : rows)
+    for (std::size_t i = 0; i < row.size(); ++i) put(out, row[i], i + 1 == row.size() ? '\n' : ',');
+  return out;
+}
+
 std::string events_csv(const std::vector<GaitEvent>& events) {
   std::string out = std::string(schema::events::time) + "," + schema::events::kind + ",leg,step,foot_x,foot_y,foot_z,hip_y\n";
   for (const GaitEvent& e : events) {
@@ -90,15 +99,23 @@ nlohmann::json kneed_model_echo(const kneed::Settings& k) {
           {"ignore_mid_stance_scuff", k.ignore_mid_stance_scuff}};
 }
 
-std::string simulation_line(const SimResult& r) {
+std::string simulation_line(const SimResult& r) { return simulation_line(std::string(to_string(r.outcome)), r.steps, r.sim_time, r.reason); }
+
+std::string simulation_line(const std::string& outcome, int steps, double time, const std::string& reason) {
   std::ostringstream s;
-  s << to_string(r.outcome) << " after " << r.steps << " steps, " << r.sim_time << " time units (" << r.reason << ")";
+  s << outcome << " after " << steps << " steps, " << time << " time units (" << reason << ")";
   return s.str();
 }
 
 void write_simulation(const std::filesystem::path& dir, const SimResult& r, const nlohmann::json& summary) {
   write_file_atomically(dir / schema::file::trajectory_csv, trajectory_csv(r.samples));
   write_file_atomically(dir / schema::file::events_csv, events_csv(r.events));
+  write_file_atomically(dir / schema::file::summary_json, summary.dump(2) + "\n");
+}
+
+void write_simulation(const std::filesystem::path& dir, const TrajectoryTable& t, const nlohmann::json& summary) {
+  write_file_atomically(dir / schema::file::trajectory_csv, trajectory_csv(t.columns, t.rows));
+  write_file_atomically(dir / schema::file::events_csv, events_csv(t.events));
   write_file_atomically(dir / schema::file::summary_json, summary.dump(2) + "\n");
 }
 

@@ -18,6 +18,13 @@
 namespace pdw::io {
 
 std::string trajectory_csv(const std::vector<Sample>& samples);
+// Any model's trajectory (models/model.hpp): its named columns, one row per sample, as %.17g.
+struct TrajectoryTable {
+  const std::vector<std::string>& columns;
+  const std::vector<std::vector<double>>& rows;
+  const std::vector<GaitEvent>& events;
+};
+std::string trajectory_csv(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows);
 std::string events_csv(const std::vector<GaitEvent>& events);
 std::string_view event_kind_name(GaitEventKind kind);
 
@@ -33,8 +40,10 @@ nlohmann::json kneed_model_echo(const kneed::Settings& settings);
 
 // One line for the terminal: "walking after 20 steps, 12.3 time units (reached the step limit)".
 std::string simulation_line(const SimResult& result);
+std::string simulation_line(const std::string& outcome, int steps, double time, const std::string& reason);
 
 // Writes trajectory.csv, events.csv and summary.json into `dir` (created if needed), atomically.
 void write_simulation(const std::filesystem::path& dir, const SimResult& result, const nlohmann::json& summary);
+void write_simulation(const std::filesystem::path& dir, const TrajectoryTable& table, const nlohmann::json& summary);
 
 }  // namespace pdw::io

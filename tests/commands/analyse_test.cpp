@@ -74,6 +74,23 @@ TEST(AnalyseCommand, AWalkerFileIsTheOdeWalkerUnlessKneedIsAsked) {
   EXPECT_FALSE(kneed.gait.at("source").contains("coordinates_because"));
 }
 
+TEST(AnalyseCommand, EachFileIsAnalysedByItsOwnModelWithoutAFlag) {
+  AnalyseRequest r;
+  r.steps = 60;
+  r.walker.file = pdw_test::walkers + "compass-gait.json";
+  const auto compass = analyse(r);
+  EXPECT_EQ(compass.model, "mechanism");
+  EXPECT_EQ(compass.gait.at("source").at("model"), "kneed");
+  r.walker.file = pdw_test::walkers + "rimless-wheel.json";
+  const auto wheel = analyse(r);
+  EXPECT_EQ(wheel.model, "rimless_wheel");
+  EXPECT_EQ(wheel.gait.at("source").at("model"), "rimless_wheel");
+  EXPECT_EQ(wheel.gait.at("period"), 1);
+  EXPECT_EQ(wheel.gait.at("newton").at("jacobian"), "exact");
+  // cos² 2α with α = π/8: ½ (tests/models checks it, and ω*, to 1e-9 against the closed forms).
+  EXPECT_NEAR(wheel.gait.at("floquet_multipliers").at(0).at(0).get<double>(), 0.5, 1e-9);
+}
+
 TEST(AnalyseCommand, RefusesARequestThatNamesNoOneWalk) {
   AnalyseRequest r = simplest(0.009);
   r.walker.file = pdw_test::walkers + "slope0.05-push.json";

@@ -66,3 +66,11 @@ TEST(BasinCommand, AGridThatDoesNotParseIsRefusedNamingItsFlag) {
 }
 
 }  // namespace
+
+TEST(BasinCommand, AWalkerWithoutGenesIsRefusedSayingWhy) {
+  for (const char* file : {"rimless-wheel.json", "compass-gait.json"}) {
+    BasinRequest r = small_grid();
+    r.walker.file = pdw_test::walkers + file;
+    EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "walker: the basin's grid varies a gene walker's start")) << file;
+  }
+}

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "commands_test_support.hpp"
@@ -30,7 +33,7 @@ TEST(SimulateCommand, StepsWithoutSecondsWalkThatManyStepsWithNoTimeLimit) {
   EXPECT_EQ(s.summary.at("model").at("model"), "ode");
   EXPECT_EQ(s.summary.at("walker"), pdw::io::walker_to_json(pdw::io::load_walker_file(pdw_test::walkers + "slope0.05-push.json").walker));
   EXPECT_TRUE(s.written.empty());
-  EXPECT_TRUE(s.walk.samples.empty()) << "no trajectory is kept without a folder";
+  EXPECT_TRUE(s.walk.rows.empty()) << "no trajectory is kept without a folder";
 }
 
 TEST(SimulateCommand, SecondsStopTheWalkFirstWhenGiven) {
@@ -38,7 +41,7 @@ TEST(SimulateCommand, SecondsStopTheWalkFirstWhenGiven) {
   r.seconds = 1.0;
   const auto s = simulate(r);
   EXPECT_LT(s.walk.steps, 300);
-  EXPECT_LE(s.walk.sim_time, 1.0 + 1e-9);
+  EXPECT_LE(s.walk.time, 1.0 + 1e-9);
 }
 
 TEST(SimulateCommand, TheExactModelWalksTheSameFile) {
@@ -59,7 +62,7 @@ TEST(SimulateCommand, AFolderGetsTheSummaryReturnedAndTheTrajectory) {
   const auto summary = nlohmann::json::parse(pdw_test::file_text(dir / "summary.json"));
   EXPECT_EQ(summary.at("steps"), s.summary.at("steps"));
   EXPECT_EQ(summary.at("walker"), s.summary.at("walker"));
-  EXPECT_FALSE(s.walk.samples.empty());
+  EXPECT_FALSE(s.walk.rows.empty());
 }
 
 TEST(SimulateCommand, AWalkThatNeverEndsIsRefused) {
@@ -69,3 +72,37 @@ TEST(SimulateCommand, AWalkThatNeverEndsIsRefused) {
 }
 
 }  // namespace
+
+TEST(SimulateCommand, AMechanismFileIsWalkedByItsOwnModelWithoutAFlag) {
+  SimulateRequest r;
+  r.walker.file = pdw_test::walkers + "compass-gait.json";
+  r.sim.max_steps = 5;
+  const auto s = simulate(r);
+  EXPECT_EQ(s.model, "mechanism");
+  EXPECT_EQ(s.walk.steps, 5);
+  EXPECT_EQ(s.summary.at("model").at("model"), "kneed");
+  r.model = "ode";
+  EXPECT_THROW(
+      try { simulate(r); } catch (const pdw::io::WalkerFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("is a mechanism walker, which has one model: --model ode"), std::string::npos) << e.what();
+        throw;
+      },
+      pdw::io::WalkerFileError);
+}
+
+TEST(SimulateCommand, TheRimlessWheelRollsItsStepsAndWritesItsOwnColumns) {
+  const pdw_test::TestFolder dir("pdw-commands-simulate-rimless");
+  SimulateRequest r;
+  r.walker.file = pdw_test::walkers + "rimless-wheel.json";
+  r.sim.max_steps = 6;
+  r.out = dir.path();
+  const auto s = simulate(r);
+  EXPECT_EQ(s.model, "rimless_wheel");
+  EXPECT_EQ(s.walk.steps, 6);
+  EXPECT_EQ(s.summary.at("outcome"), "walking");
+  EXPECT_NEAR(s.summary.at("distance").get<double>(), 6 * 2 * std::sin(std::numbers::pi / 8), 1e-12);
+  const std::string csv = pdw_test::file_text(dir / "trajectory.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,hub_y,hub_z,theta,omega,spoke,energy");
+  const std::string events = pdw_test::file_text(dir / "events.csv");
+  EXPECT_EQ(std::count(events.begin(), events.end(), '\n'), 7) << events;  // the header and 6 spoke strikes
+}
