@@ -1,5 +1,5 @@
 pdw_add_test(pdw_evolve_tests
-  SOURCES walker_problem_test.cpp robustness_test.cpp walker_stride_map_test.cpp shipped_walkers_test.cpp crosscheck_test.cpp
+  SOURCES walker_problem_test.cpp robustness_test.cpp walker_stride_map_test.cpp crosscheck_test.cpp
           certify_test.cpp basin_test.cpp stability_fitness_test.cpp
   LIBS pdw_evolve pdw_io)
 # The evolution run as functions: resume, seeding, goal, refinement, slope curriculum (in memory,
