@@ -92,8 +92,8 @@ TEST(CmdSweep, BadInputForTheExactModelIsAClearError) {
   expect_error(root + "compass-gait.json --model kneed --slopes 0.05:0.06:0.001 --fd-step 1e-4", 2,
                "--fd-step: the exact model's Jacobian is exact");
   expect_error("--model kneed --slopes 0.05", 2, "--model kneed sweeps a walker: give its WALKER.json");
-  // A mechanism file has no ODE walker; the error says which model runs it.
-  expect_error(root + "compass-gait.json --slopes 0.05", 2, "--model kneed");
+  // A mechanism file is swept by its own model with no flag; it has no ODE walker to ask for.
+  expect_error(root + "compass-gait.json --model ode --slopes 0.05", 2, "is a mechanism walker, which has one model: --model ode");
   // No orbit at the start: Table 1's walker falls from its own start at 0.2974.
   expect_error(root + "paper-table1.json --model kneed --slopes 0.2974 --no-plot", 1,
                "the walker falls at slope 0.2974 after 0 of 100 steps");

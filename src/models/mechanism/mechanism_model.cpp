@@ -7,6 +7,7 @@
 #include "io/sim_outputs.hpp"
 #include "kneed/stride_map.hpp"
 #include "models/legged_trajectory.hpp"
+#include "models/mechanism/mechanism_geometry.hpp"
 
 namespace pdw::models::mechanism {
 namespace {
@@ -47,12 +48,26 @@ class MechanismModel final : public Model {
   analysis::StrideMapFamily family() const override { return evolve::kneed_stride_map_family(walker_); }
   Trajectory simulate(const SimulationLimits& limits) const override {
     const SimSettings s = with_limits(sim_, limits);
-    // The exact model records no scene snapshots: its trajectory has no frames yet.
-    return legged_trajectory(evolve::simulate_kneed(walker_, s), io::kneed_walker_echo(file_),
-                             io::kneed_model_echo(walker_.settings), s);
+    Trajectory t = legged_trajectory(evolve::simulate_kneed(walker_, s), io::kneed_walker_echo(file_),
+                                     io::kneed_model_echo(walker_.settings), s);
+    if (limits.frame_interval > 0) t.frames = frames(limits);
+    return t;
   }
   std::vector<std::string> warnings() const override { return file_.warnings; }
   std::optional<Walker> genes() const override { return file_.genes; }
+  // The exact model samples its walk at one interval: the frames are the same walk sampled again.
+  std::vector<SceneSnapshot> frames(const SimulationLimits& limits) const {
+    const kneed::WalkTrajectory w = kneed::simulate_walk(kneed::Model(walker_.mechanism), walker_.settings, walker_.start,
+                                                         limits.max_steps, limits.max_time, limits.frame_interval);
+    std::vector<SceneSnapshot> out;
+    int steps = 0;
+    std::size_t e = 0;
+    for (const kneed::WalkSample& sample : w.samples) {
+      for (; e < w.events.size() && w.events[e].time <= sample.time; ++e) steps += w.events[e].kind == kneed::EventKind::heel_strike;
+      out.push_back(mechanism_scene(walker_.mechanism, sample, steps));
+    }
+    return out;
+  }
 
   nlohmann::json source() const override { return io::kneed_gait_source(source_, file_, walker_.settings); }
   Walk walk(int steps) const override {
