@@ -17,10 +17,10 @@ namespace pdw::models {
 struct OpenOptions {
   // --model: empty = the file's own.  "ode" (the ODE walker) or "kneed" (the exact model) picks one
   // of a gene walker's two models; for any other file it may only name the file's own.
-  std::string model;
+  std::string model{};
   std::string gene_walker = "ode";   // what a gene walker opens as when `model` is empty: "ode" or "kneed"
   bool allow_out_of_range = false;   // genes outside the paper's ranges accepted, with a warning
-  SimSettings sim;                   // the ODE walker's integration settings
+  SimSettings sim{};                 // the ODE walker's integration settings
   bool full_state = false;           // the ODE walker's `pdw analyse` walk on the full planar state
 };
 

@@ -52,6 +52,14 @@ TEST(SceneClip, TheRimlessWheelAndTheCompassGaitStandOnTheGroundInEveryFrame) {
   }
 }
 
+TEST(SceneClip, TheOdeWalkerDrawsItsOwnBodies) {
+  const auto m = open_walker_file(walkers + "slope0.05-push.json");
+  const pdw::SceneClip clip = m->scene_clip(m->simulate({.max_time = 1.0, .frame_interval = 0.1}), 10);
+  ASSERT_EQ(clip.frames.size(), 11u);
+  EXPECT_EQ(clip.frames[0].shapes.size(), 6u);  // per leg: thigh box, shank box, foot sphere
+  EXPECT_NEAR(clip.frames[10].time, 1.0, 1e-12);
+}
+
 TEST(SceneClip, ATrajectoryWithoutFramesIsRefused) {
   const auto m = open_walker_file(walkers + "rimless-wheel.json");
   EXPECT_THROW(m->scene_clip(m->simulate({.max_steps = 2}), 30), std::invalid_argument);

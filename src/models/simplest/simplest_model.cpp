@@ -67,29 +67,39 @@ class SimplestModel final : public Model {
 // sampled trajectory between impacts.  Energy in M l g: ½ θ'² + cos(θ − γ), less sin γ per
 // unit travelled down the slope.
 Trajectory SimplestModel::simulate(const SimulationLimits& limits) const {
-  const int steps = limits.max_steps > 0 ? limits.max_steps : 1000000;
-  const analysis::GaitSeries s = analysis::simulate_simplest_walker(model_, *start(), steps);
+  const analysis::StrideMap map = stride_map();
   Trajectory t;
   t.columns = {"t", "theta", "theta_dot", "phi", "phi_dot", "energy"};
-  double travelled = 0.0, time = 0.0;
-  for (int n = 0; n <= s.steps(); ++n) {
-    if (limits.max_time > 0 && time > limits.max_time) break;
-    const Eigen::VectorXd& x = s.sections[std::size_t(n)];
-    t.rows.push_back({time, x(0), x(1), x(2), x(3), 0.5 * x(1) * x(1) + std::cos(x(0) - model_.slope) - std::sin(model_.slope) * travelled});
-    if (n > 0) {
-      GaitEvent e;
-      e.time = time;
-      e.leg = n % 2;
-      e.step = n;
-      e.foot_y = travelled;
-      t.events.push_back(e);
-      t.steps = n;
+  Eigen::VectorXd x = *start();
+  double travelled = 0.0;
+  const auto row = [&] {
+    t.rows.push_back({t.time, x(0), x(1), x(2), x(3), 0.5 * x(1) * x(1) + std::cos(x(0) - model_.slope) - std::sin(model_.slope) * travelled});
+  };
+  row();
+  t.reason = "reached the step limit";
+  while (limits.max_steps <= 0 || t.steps < limits.max_steps) {
+    const analysis::StrideOutcome o = map(x);
+    if (!o.ok) {
+      t.outcome = "fell";
+      t.reason = o.failure;
+      break;
     }
-    if (n < s.steps()) time += s.step_periods[std::size_t(n)], travelled += s.step_lengths[std::size_t(n)];
+    if (limits.max_time > 0 && t.time + o.period > limits.max_time) {
+      t.reason = "reached the time limit";
+      break;
+    }
+    t.time += o.period;
+    travelled += o.step_length;
+    x = o.next;
+    ++t.steps;
+    row();
+    GaitEvent e;
+    e.time = t.time;
+    e.leg = t.steps % 2;
+    e.step = t.steps;
+    e.foot_y = travelled;
+    t.events.push_back(e);
   }
-  t.time = t.rows.empty() ? 0.0 : t.rows.back()[0];
-  t.outcome = s.fell && t.steps == s.steps() ? "fell" : "walking";
-  t.reason = t.outcome == "fell" ? s.failure : limits.max_steps > 0 && t.steps >= limits.max_steps ? "reached the step limit" : "reached the time limit";
   t.summary = {{"outcome", t.outcome}, {"reason", t.reason}, {"steps", t.steps}, {"sim_time", t.time}, {"distance", travelled},
                {"walker", source()}, {"model", {{"model", "simplest"}, {"rows", "one per heel strike"}}},
                {"settings", {{"max_steps", limits.max_steps}, {"max_time", limits.max_time}}}};
