@@ -48,7 +48,7 @@ TEST(Certify, EveryShippedGeneWalkerRecordsItsVerdict) {
   int recorded = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(PDW_SOURCE_ROOT) + "/assets/walkers")) {
     const nlohmann::json doc = nlohmann::json::parse(std::ifstream(entry.path()));
-    if (doc.contains("mechanism")) continue;  // the exact model's own files: no ODE walker to certify
+    if (!doc.contains("genes")) continue;  // a mechanism, a rimless wheel: no gene walker to certify
     ASSERT_TRUE(doc.at("provenance").contains("certificate")) << entry.path() << ": run scripts/certify-walkers";
     const auto& c = doc["provenance"]["certificate"];
     EXPECT_TRUE(c.at("certified").is_boolean()) << entry.path();
