@@ -3,8 +3,9 @@ project(pdw VERSION 0.1.0 LANGUAGES CXX)
 
 # pdw: evolve, simulate, render and analyse passive dynamic walkers.
 # Module map (dependencies point one way):
-#   src/app (pdw's command line) -> src/commands (one function per command) -> src/evolve
-#   (experiment layer), src/io, render/ -> src/sim, src/ga, analysis -> src/core.
+#   src/app (pdw's command line) -> src/commands (one function per command) -> src/models (one
+#   home per walking model), src/mpi, render/ -> src/io -> src/evolve (experiment layer) -> src/sim,
+#   src/ga, src/kneed -> analysis, src/model -> src/core (docs/evolve.md, "Where to change things").
 #   render/video knows src/core scene snapshots only.  src/io holds files (JSON, TOML, CSV, atomic writes).
 
 set(CMAKE_CXX_STANDARD 20)
