@@ -1,0 +1,47 @@
+#pragma once
+// The analyser on measured sections (another simulator's, a robot's, a gait lab's), where there is
+// no stride map and the sections are noisy.  The noise floor is estimated from the data, not
+// assumed: the RMS scatter of the last quarter of the sections about their k phase means (at the
+// k that scatters least, the shortest within 1.5x of it, so that a period-1 gait is not called
+// period 2 because its noise alternates); the periodicity and transient tolerances are
+// noise_factor x that floor (unless given), and analyse_gait does the rest with no map (period,
+// transient, return maps).  The multipliers are then estimated from the strides after the
+// transient (stationary_multipliers.hpp), and the gait is stable when the whole bootstrap interval
+// of the largest modulus is inside the unit circle, unstable when it is all outside, and of
+// unknown stability when it straddles 1 (the verdict says which).
+// What data cannot tell: a chaotic wander smaller than noise_factor x its own scatter reads as a
+// noisy period-k gait; the noise floor is reported so it can be judged against the gait's size.
+
+#include <optional>
+#include <string>
+
+#include "analysis/gait_analysis.hpp"
+#include "analysis/stationary_multipliers.hpp"
+#include "analysis/verdict.hpp"
+
+namespace pdw::analysis {
+
+struct DataAnalysisSettings {
+  AnalysisSettings gait;                    // max_period, tail_steps; its tolerances are replaced unless `tolerance`
+  std::optional<double> tolerance;          // periodicity and transient tolerance; unset: from the data
+  double noise_factor = 8.0;                // tolerance = noise_factor x the estimated noise floor
+  StationaryFitSettings fit;
+};
+
+struct DataAnalysis {
+  GaitAnalysis gait;                        // its estimated_multipliers and stability are the fit's
+  double noise_floor = 0.0;                 // estimated from the data (see above) [section units]
+  int noise_floor_period = 1;               // the k it was estimated at
+  bool tolerance_from_data = true;
+  StationaryMultipliers multipliers;        // fitted when the gait is periodic
+  PeriodicityVerdict verdict;               // judge(gait) plus the estimate's interval and warnings
+};
+
+// The RMS scatter (largest coordinate's) of the last quarter of `x` (at least 4 k states) about
+// its k phase means, for k = 1 .. max_period; +inf where too short.
+std::vector<double> phase_scatter(const std::vector<Eigen::VectorXd>& x, int max_period);
+
+// Throws std::invalid_argument for bad settings or an inconsistent series.
+DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettings& settings = {});
+
+}  // namespace pdw::analysis
