@@ -27,6 +27,10 @@ int DataTable::column(const std::string& name) const {
   return -1;
 }
 
+std::string DataTable::where(std::size_t row) const {
+  return row_word.empty() ? "line " + std::to_string(line(row)) : row_word + "[" + std::to_string(row) + "]";
+}
+
 int DataTable::time_column() const { return column("time") >= 0 ? column("time") : column("t"); }
 
 std::vector<int> state_columns(const DataTable& t, const std::vector<std::string>& wanted,
@@ -53,12 +57,12 @@ void check_analysable(const DataTable& t, const std::vector<int>& columns) {
   for (std::size_t r = 0; r < n; ++r)
     for (std::size_t c = 0; c < t.columns.size(); ++c)
       if (!std::isfinite(t.at(r, c)))
-        fail(t, "line " + std::to_string(t.line(r)) + ", column '" + t.columns[c] + "': " +
+        fail(t, t.where(r) + ", column '" + t.columns[c] + "': " +
                     significant_text(t.at(r, c), 6) + " is not a finite number");
   if (const int tc = t.time_column(); tc >= 0)
     for (std::size_t r = 1; r < n; ++r)
       if (!(t.at(r, tc) > t.at(r - 1, tc)))
-        fail(t, "line " + std::to_string(t.line(r)) + ": time " + exact_text(t.at(r, tc)) +
+        fail(t, t.where(r) + ": time " + exact_text(t.at(r, tc)) +
                     (t.at(r, tc) == t.at(r - 1, tc) ? " repeats the previous row's"
                                                     : " is before the previous row's " + exact_text(t.at(r - 1, tc))) +
                     " (times must increase strictly)");

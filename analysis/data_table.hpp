@@ -18,10 +18,12 @@ struct DataTable {
   std::vector<std::string> columns;    // header names, in file order
   std::vector<double> values;          // row-major: rows() x columns.size()
   std::vector<std::size_t> lines;      // the file line of each row (1-based; empty: row + 2)
+  std::string row_word;                // empty: rows are lines of a file; else rows are ROW_WORD[i] (JSON)
 
   std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
   double at(std::size_t row, std::size_t column) const { return values[row * columns.size() + column]; }
   std::size_t line(std::size_t row) const { return lines.empty() ? row + 2 : lines[row]; }
+  std::string where(std::size_t row) const;  // "line 7" or "rows[5]"
   int column(const std::string& name) const;  // index, or -1
   // The time column: "time", else "t" (pdw simulate's trajectory.csv); -1 if neither.
   int time_column() const;

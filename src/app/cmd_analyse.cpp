@@ -3,6 +3,8 @@
 //   pdw analyse --model simplest --slope G [--steps N] [--out DIR] [--assert-periodic]
 //   pdw analyse WALKER.json [--steps N] [--out DIR] [--assert-periodic]   (the file's own model)
 //   pdw analyse GENE_WALKER.json --model kneed [...]   (a gene walker in the exact model, exact Jacobian)
+//   pdw analyse --data FILE | --trajectory FILE [--event E]   (users' data: app/analyse_data_flags.hpp)
+#include "app/analyse_data_flags.hpp"
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
@@ -50,7 +52,12 @@ void add_analyse(CLI::App& app) {
                 "Probe the stride map's smoothness: |P(x + h e_i) - P(x)| / h for h from 1e-7 to 1e-2, into gait.json and a table on stderr");
   cmd->add_flag("--full-state", o->full_state,
                 "ODE walker: analyse the full planar state (8 coordinates, the stance knee too) instead of the 6-coordinate section");
-  cmd->callback([o, assert_periodic] { run_analyse(*o, *assert_periodic); });
+  auto data = std::make_shared<pdw::commands::AnalyseDataRequest>();
+  pdw::app::add_analyse_data_flags(*cmd, *data);
+  cmd->callback([o, data, assert_periodic] {
+    if (pdw::app::wants_data(*data)) return pdw::app::run_analyse_data(*data, o->overrides.tolerance, o->out, *assert_periodic);
+    run_analyse(*o, *assert_periodic);
+  });
 }
 
 const pdw::app::CommandRegistration analyse_registration{"analyse", 50, add_analyse};

@@ -1,0 +1,178 @@
+#include "io/data_table_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "io/input_file.hpp"
+
+namespace pdw::io {
+namespace {
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> cells(std::string_view line) {
+  std::vector<std::string_view> out;
+  for (std::size_t start = 0;;) {
+    const auto comma = line.find(',', start);
+    out.push_back(trimmed(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) return out;
+    start = comma + 1;
+  }
+}
+
+bool ignored(std::string_view line) {
+  const auto t = trimmed(line);
+  return t.empty() || t.front() == '#';
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) { throw InputError(source + ": " + what); }
+
+std::string shown_cell(std::string_view cell) {
+  std::string s(cell.substr(0, 40));
+  if (cell.size() > 40) s += "...";
+  return "'" + s + "'";
+}
+
+double number(std::string_view cell, const std::string& source, std::size_t line, const std::string& column) {
+  double v = 0.0;
+  const char* first = cell.data();
+  if (!cell.empty() && cell.front() == '+') ++first;  // from_chars takes no '+'
+  const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), v);
+  const std::string where = "line " + std::to_string(line) + ", column '" + column + "': ";
+  if (cell.empty()) fail(source, where + "empty cell, expected a number");
+  if (ec == std::errc::result_out_of_range) fail(source, where + shown_cell(cell) + " is out of the range of a double");
+  if (ec != std::errc() || end != cell.data() + cell.size()) fail(source, where + shown_cell(cell) + " is not a number");
+  if (!std::isfinite(v)) fail(source, where + shown_cell(cell) + " is not a finite number");
+  return v;
+}
+
+void check_header(analysis::DataTable& t) {
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    if (t.columns[i].empty()) fail(t.source, "column " + std::to_string(i + 1) + " of the header has no name");
+    if (!seen.insert(t.columns[i]).second) fail(t.source, "the header names column '" + t.columns[i] + "' twice");
+  }
+}
+
+}  // namespace
+
+analysis::DataTable parse_csv_table(std::istream& in, const std::string& source, std::size_t expected_bytes) {
+  analysis::DataTable t;
+  t.source = source;
+  std::string line;
+  std::size_t number_of_line = 0;
+  while (std::getline(in, line)) {
+    ++number_of_line;
+    if (!ignored(line)) break;
+  }
+  if (ignored(line)) fail(source, "no header row (expected column names, e.g. 'time,theta,theta_rate')");
+  for (auto c : cells(line)) t.columns.emplace_back(c);
+  check_header(t);
+  const std::size_t width = t.columns.size();
+  bool skipped = false;
+  while (std::getline(in, line)) {
+    ++number_of_line;
+    if (ignored(line)) {
+      if (!skipped && t.lines.empty())  // from here on rows and lines part: keep each row's line
+        for (std::size_t r = 0; r < t.rows(); ++r) t.lines.push_back(t.line(r));
+      skipped = true;
+      continue;
+    }
+    const auto row = cells(line);
+    if (row.size() != width)
+      fail(source, "line " + std::to_string(number_of_line) + " has " + std::to_string(row.size()) + " cells, the header " +
+                       std::to_string(width) + " (ragged rows)");
+    if (t.values.empty() && expected_bytes > 0)  // the rows to come, from the first one's length
+      t.values.reserve(expected_bytes / (line.size() + 1) * width + width);
+    for (std::size_t c = 0; c < width; ++c) t.values.push_back(number(row[c], source, number_of_line, t.columns[c]));
+    if (skipped) t.lines.push_back(number_of_line);
+  }
+  if (in.bad()) fail(source, "read error after line " + std::to_string(number_of_line));
+  if (t.rows() == 0) fail(source, "a header but no rows of numbers");
+  t.values.shrink_to_fit();
+  return t;
+}
+
+analysis::DataTable parse_json_table(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = parse_json_input(text);
+  } catch (const InputError& e) {
+    fail(source, e.what());
+  }
+  analysis::DataTable t;
+  t.source = source;
+  if (!j.is_object()) fail(source, "expected an object {\"columns\": [...], \"rows\": [[...], ...]}");
+  auto numbers = [&](const nlohmann::json& row, std::size_t r, const char* what, std::size_t expected) {
+    const std::string at = std::string(what) + "[" + std::to_string(r) + "]";
+    if (!row.is_array()) fail(source, at + " is not an array");
+    if (row.size() != expected)
+      fail(source, at + " has " + std::to_string(row.size()) + " numbers, expected " + std::to_string(expected) + " (ragged rows)");
+    std::vector<double> out;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (!row[c].is_number()) fail(source, at + "[" + std::to_string(c) + "] = " + row[c].dump() + " is not a number");
+      out.push_back(row[c].get<double>());
+    }
+    return out;
+  };
+  if (j.contains("sections")) {  // pdw analyse's gait.json
+    if (!j.contains("section_coordinates") || !j["section_coordinates"].is_array())
+      fail(source, "a gait.json needs section_coordinates");
+    t.columns.push_back("time");
+    for (const auto& c : j["section_coordinates"]) {
+      if (!c.is_string()) fail(source, "section_coordinates holds " + c.dump() + ", expected names");
+      t.columns.push_back(c.get<std::string>());
+    }
+    check_header(t);
+    const auto& sections = j["sections"];
+    const auto& times = j.value("heel_strike_times", nlohmann::json::array());
+    if (!sections.is_array() || !times.is_array() || times.size() != sections.size())
+      fail(source, "sections and heel_strike_times must be arrays of the same length");
+    for (std::size_t r = 0; r < sections.size(); ++r) {
+      const auto x = numbers(sections[r], r, "sections", t.columns.size() - 1);
+      if (!times[r].is_number()) fail(source, "heel_strike_times[" + std::to_string(r) + "] is not a number");
+      t.values.push_back(times[r].get<double>());
+      t.values.insert(t.values.end(), x.begin(), x.end());
+    }
+  } else {
+    if (!j.contains("columns") || !j["columns"].is_array() || !j.contains("rows") || !j["rows"].is_array())
+      fail(source, "expected {\"columns\": [...], \"rows\": [[...], ...]}");
+    for (const auto& c : j["columns"]) {
+      if (!c.is_string()) fail(source, "columns holds " + c.dump() + ", expected names");
+      t.columns.push_back(c.get<std::string>());
+    }
+    if (t.columns.empty()) fail(source, "no columns");
+    check_header(t);
+    const auto& rows = j["rows"];
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const auto x = numbers(rows[r], r, "rows", t.columns.size());
+      t.values.insert(t.values.end(), x.begin(), x.end());
+    }
+  }
+  if (t.rows() == 0) fail(source, "no rows of numbers");
+  t.row_word = j.contains("sections") ? "sections" : "rows";
+  return t;
+}
+
+analysis::DataTable read_data_table(const std::filesystem::path& file) {
+  const std::string source = file.string();
+  if (file.extension() == ".json") return parse_json_table(read_input_file(file, kMaxJsonTableBytes, "JSON table"), source);
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) fail(source, "is a folder, expected a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(source, "cannot be opened");
+  const auto size = std::filesystem::file_size(file, ec);
+  return parse_csv_table(in, source, ec ? 0 : static_cast<std::size_t>(size));
+}
+
+analysis::GaitSeries series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns) {
+  return analysis::series_from_table(read_data_table(file), columns);
+}
+
+}  // namespace pdw::io
