@@ -179,11 +179,8 @@ StationaryMultipliers fit_stationary_multipliers(const std::vector<Eigen::Vector
     warnings.push_back("the lag-2 instrumental estimate, unbiased under white measurement noise, gives max |lambda| = " +
                        significant_text(f.instrumental_max_modulus, 4) + ", outside the least-squares interval [" +
                        significant_text(f.max_modulus_low, 4) + ", " + significant_text(f.max_modulus_high, 4) +
-                       "]: measurement noise probably biases the estimate (toward 0, Ahn & Hogan 2015)");
-  if (f.residual_scale >= 0.9 * f.deviation_scale)
-    warnings.push_back("the deviations from the fixed point (RMS " + significant_text(f.deviation_scale, 3) +
-                       ") are near the noise floor (residual RMS " + significant_text(f.residual_scale, 3) +
-                       "): the fit explains little of them and the multipliers are biased toward 0");
+                       "]: measurement noise (which pulls least squares toward 0, Ahn & Hogan 2015) or a map nonlinear at the "
+                       "scale of the deviations makes the estimate unreliable");
   for (const auto& w : warnings) f.bias_warning.append(f.bias_warning.empty() ? "" : "; ").append(w);
   return f;
 }

@@ -7,7 +7,8 @@
 // a fixed seed) gives each modulus a percentile interval.  Measurement noise biases least squares
 // toward 0 (errors in the regressor, Ahn & Hogan 2015): the lag-2 instrumental estimate
 // J_iv = C(2) C(1)^-1 (C(k) the lag-k covariance of the deviations) is unbiased under white
-// measurement noise, and when it falls outside the interval the estimate carries a warning.
+// measurement noise, and when it falls outside the interval the estimate carries a warning (the
+// disagreement also shows a map that is nonlinear at the scale of the deviations).
 
 #include <Eigen/Core>
 #include <complex>
@@ -24,7 +25,10 @@ struct StationaryFitSettings {
   double confidence = 0.95;             // of the percentile intervals
   std::uint64_t seed = 1;               // of the bootstrap's resampling
   int pairs_per_dimension = 10;         // the fit needs this many stride pairs per coordinate
-  double rank_tolerance = 1e-9;         // singular values of the deviations below this x the largest carry no data
+  // Directions whose singular value is below this x the largest carry no data of their own: the
+  // curvature of a constraint surface (the simplest walker's phi' = (1 - cos 2 theta) theta') at
+  // 1e-3 of the spread, where a fit would be of rounding and nonlinearity.
+  double rank_tolerance = 1e-3;
 };
 
 struct StationaryMultipliers {

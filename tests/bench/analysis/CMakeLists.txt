@@ -6,3 +6,8 @@ target_link_libraries(bench_analysis PRIVATE pdw_analysis benchmark::benchmark)
 add_executable(bench_sweep sweep_bench.cpp)
 target_link_libraries(bench_sweep PRIVATE pdw_evolve pdw_io)
 target_compile_definitions(bench_sweep PRIVATE PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
+# Multipliers estimated from noisy data against the exact ones of pdw's models: a plain program
+# printing tables (docs/results/data_estimates.md).
+add_executable(bench_data_estimates data_estimates_bench.cpp)
+target_link_libraries(bench_data_estimates PRIVATE pdw_evolve pdw_io)
+target_compile_definitions(bench_data_estimates PRIVATE PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
