@@ -96,7 +96,7 @@ GaitSeries sections_from_trajectory(const DataTable& t, const SectionEvent& e, c
     }
     throw std::invalid_argument((t.source.empty() ? std::string("trajectory") : t.source) + ": the event '" + e.text() +
                                 "' never fires in " + std::to_string(t.rows()) + " samples ('" + e.column +
-                                "' ranges over [" + exact_text(lo) + ", " + exact_text(hi) + "])");
+                                "' ranges over [" + significant_text(lo, 6) + ", " + significant_text(hi, 6) + "])");
   }
   GaitSeries s;
   for (int k : use) s.coordinates.push_back(t.columns[k]);

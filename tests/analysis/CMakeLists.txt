@@ -10,3 +10,4 @@ pdw_add_test(analysis_continuation_test SOURCES continuation_test.cpp LIBS pdw_a
 pdw_add_test(analysis_sweep_test SOURCES sweep_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_lyapunov_test SOURCES lyapunov_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_data_analysis_test SOURCES data_analysis_test.cpp LIBS pdw_analysis)
+pdw_add_test(analysis_trajectory_sections_test SOURCES trajectory_sections_test.cpp LIBS pdw_analysis)
