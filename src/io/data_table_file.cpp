@@ -1,5 +1,6 @@
 #include "io/data_table_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -62,7 +63,7 @@ void check_header(analysis::DataTable& t) {
 
 }  // namespace
 
-analysis::DataTable parse_csv_table(std::istream& in, const std::string& source, std::size_t expected_bytes) {
+analysis::DataTable parse_csv_table(std::istream& in, const std::string& source, std::size_t expected_lines) {
   analysis::DataTable t;
   t.source = source;
   std::string line;
@@ -75,11 +76,12 @@ analysis::DataTable parse_csv_table(std::istream& in, const std::string& source,
   for (auto c : cells(line)) t.columns.emplace_back(c);
   check_header(t);
   const std::size_t width = t.columns.size();
-  bool skipped = false;
+  if (expected_lines > number_of_line) t.values.reserve((expected_lines - number_of_line) * width);
+  bool skipped = number_of_line > 1;  // rows and lines part from here on: keep each row's line
   while (std::getline(in, line)) {
     ++number_of_line;
     if (ignored(line)) {
-      if (!skipped && t.lines.empty())  // from here on rows and lines part: keep each row's line
+      if (!skipped)
         for (std::size_t r = 0; r < t.rows(); ++r) t.lines.push_back(t.line(r));
       skipped = true;
       continue;
@@ -88,14 +90,11 @@ analysis::DataTable parse_csv_table(std::istream& in, const std::string& source,
     if (row.size() != width)
       fail(source, "line " + std::to_string(number_of_line) + " has " + std::to_string(row.size()) + " cells, the header " +
                        std::to_string(width) + " (ragged rows)");
-    if (t.values.empty() && expected_bytes > 0)  // the rows to come, from the first one's length
-      t.values.reserve(expected_bytes / (line.size() + 1) * width + width);
     for (std::size_t c = 0; c < width; ++c) t.values.push_back(number(row[c], source, number_of_line, t.columns[c]));
     if (skipped) t.lines.push_back(number_of_line);
   }
   if (in.bad()) fail(source, "read error after line " + std::to_string(number_of_line));
   if (t.rows() == 0) fail(source, "a header but no rows of numbers");
-  t.values.shrink_to_fit();
   return t;
 }
 
@@ -167,8 +166,15 @@ analysis::DataTable read_data_table(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) fail(source, "is a folder, expected a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(source, "cannot be opened");
-  const auto size = std::filesystem::file_size(file, ec);
-  return parse_csv_table(in, source, ec ? 0 : static_cast<std::size_t>(size));
+  // A first pass counts the lines, so the numbers are stored once, in a block of the right size
+  // (a growing vector would peak at 1.5 - 3x).
+  std::size_t lines = 0;
+  std::vector<char> buffer(std::size_t{1} << 20);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0)
+    lines += static_cast<std::size_t>(std::count(buffer.begin(), buffer.begin() + in.gcount(), '\n'));
+  in.clear();
+  in.seekg(0);
+  return parse_csv_table(in, source, lines + 1);
 }
 
 analysis::GaitSeries series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns) {

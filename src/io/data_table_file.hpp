@@ -6,7 +6,8 @@
 //   JSON  {"columns": ["time", "theta", ...], "rows": [[0.0, 0.2, ...], ...]}, or a gait.json of
 //         pdw analyse (its section_coordinates, sections and heel_strike_times).
 // The CSV is streamed line by line into the table's numbers (8 bytes a cell, about 0.4x the text
-// of "%.17g" cells), never read whole into memory; a JSON table is read whole (at most 256 MiB).
+// of "%.17g" cells; a first pass counts the lines so that they are stored once), never read whole
+// into memory: a 1 GB file of such cells takes ~0.45 GB.  A JSON table is read whole (at most 256 MiB).
 // Every error names the file, the line, the column and the cell: a ragged row, a cell that is not
 // a number, NaN or infinity, a header with an empty or repeated name, no rows.
 
@@ -22,8 +23,9 @@ namespace pdw::io {
 
 inline constexpr std::size_t kMaxJsonTableBytes = std::size_t{256} << 20;
 
-// CSV from a stream; `source` names it in messages.  Throws io::InputError.
-analysis::DataTable parse_csv_table(std::istream& in, const std::string& source, std::size_t expected_bytes = 0);
+// CSV from a stream; `source` names it in messages; `expected_lines` (if known) sizes the table.
+// Throws io::InputError.
+analysis::DataTable parse_csv_table(std::istream& in, const std::string& source, std::size_t expected_lines = 0);
 
 // The JSON table or gait.json.  Throws io::InputError.
 analysis::DataTable parse_json_table(const std::string& text, const std::string& source);

@@ -16,4 +16,5 @@ pdw_add_test(pdw_io_tests
     walker_problem_bytes_test.cpp
     mechanism_file_test.cpp
     run_report_test.cpp
+    data_table_file_test.cpp
   LIBS pdw_io)
