@@ -81,6 +81,11 @@ std::vector<double> phase_scatter(const std::vector<Eigen::VectorXd>& x, int max
   return out;
 }
 
+int sections_needed(const GaitSeries& series, const DataAnalysisSettings& settings) {
+  const auto dim = series.sections.empty() ? 0 : series.sections.front().size();
+  return settings.fit.pairs_per_dimension * static_cast<int>(dim) + 1;
+}
+
 DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettings& settings) {
   check_consistent(series);
   if (!(settings.noise_factor >= 1))

@@ -37,6 +37,18 @@ struct DataAnalysis {
   PeriodicityVerdict verdict;               // judge(gait) plus the estimate's interval and warnings
 };
 
+// Sections measured rather than simulated (io::series_from_csv returns them): a GaitSeries that
+// the GoogleTest assertions (gtest_periodicity.hpp) analyse with analyse_sections, the noise floor
+// from the data, instead of analyse_gait's tolerances for simulated walks.
+struct MeasuredSections : GaitSeries {
+  MeasuredSections() = default;
+  explicit MeasuredSections(GaitSeries series) : GaitSeries(std::move(series)) {}
+};
+
+// Sections the analysis needs at the least: the fit's pairs_per_dimension x coordinates pairs of
+// one phase (period 1, no transient) and one more.
+int sections_needed(const GaitSeries& series, const DataAnalysisSettings& settings = {});
+
 // The RMS scatter (largest coordinate's) of the last quarter of `x` (at least 4 k states) about
 // its k phase means, for k = 1 .. max_period; +inf where too short.
 std::vector<double> phase_scatter(const std::vector<Eigen::VectorXd>& x, int max_period);

@@ -130,7 +130,15 @@ AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
   if (!trajectory) series = analysis::series_from_table(table, r.columns);
   else if (!r.event.empty()) series = analysis::sections_from_trajectory(table, analysis::parse_section_event(r.event), r.columns);
   if (series) {
+    if (const int needed = analysis::sections_needed(*series, settings); static_cast<int>(series->sections.size()) < needed)
+      bad_request(table.source + ": " + std::to_string(series->sections.size()) + " sections; the analysis needs at least " +
+                  std::to_string(needed) + " (" + std::to_string(settings.fit.pairs_per_dimension) +
+                  " stride pairs per coordinate for the least-squares fit of a " +
+                  std::to_string(series->sections.front().size()) + "-coordinate map, and one)");
     result.sections = analysis::analyse_sections(*series, settings);
+    const auto& e = result.sections->multipliers.estimate;
+    if (result.sections->gait.outcome == analysis::GaitOutcome::periodic && !e.ok && e.samples < result.sections->multipliers.pairs_needed)
+      bad_request(table.source + ": " + e.failure);
     result.verdict = result.sections->verdict;
   }
   if (trajectory) {

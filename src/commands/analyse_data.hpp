@@ -40,8 +40,8 @@ struct AnalyseDataResult {
   std::vector<std::filesystem::path> written;
 };
 
-// Failure::bad_request for a request naming neither or both files, or an event without a
-// trajectory; io::InputError / std::invalid_argument (passed through) for a bad table.
+// Failure::bad_request for a request naming neither or both files, an event without a
+// trajectory, or fewer sections than the estimate needs (saying how many it needs); io::InputError / std::invalid_argument (passed through) for a bad table.
 AnalyseDataResult analyse_data(const AnalyseDataRequest& request);
 
 // gait.json for the sections (gait_json's schema; the multipliers are the estimates, with how

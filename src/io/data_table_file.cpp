@@ -177,8 +177,8 @@ analysis::DataTable read_data_table(const std::filesystem::path& file) {
   return parse_csv_table(in, source, lines + 1);
 }
 
-analysis::GaitSeries series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns) {
-  return analysis::series_from_table(read_data_table(file), columns);
+analysis::MeasuredSections series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns) {
+  return analysis::MeasuredSections(analysis::series_from_table(read_data_table(file), columns));
 }
 
 }  // namespace pdw::io

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/data_analysis.hpp"
 #include "analysis/data_table.hpp"
 #include "analysis/gait_series.hpp"
 
@@ -36,6 +37,6 @@ analysis::DataTable read_data_table(const std::filesystem::path& file);
 // The sections of a table file as a GaitSeries, in one call (analysis::series_from_table):
 //   EXPECT_TRUE(pdw::analysis::IsPeriodicAndStable(pdw::io::series_from_csv("my_walker.csv")));
 // Throws io::InputError for a bad file, std::invalid_argument for a table that cannot be analysed.
-analysis::GaitSeries series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns = {});
+analysis::MeasuredSections series_from_csv(const std::filesystem::path& file, const std::vector<std::string>& columns = {});
 
 }  // namespace pdw::io

@@ -9,5 +9,5 @@ pdw_add_test(analysis_simplest_walker_test SOURCES simplest_walker_test.cpp LIBS
 pdw_add_test(analysis_continuation_test SOURCES continuation_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_sweep_test SOURCES sweep_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_lyapunov_test SOURCES lyapunov_test.cpp LIBS pdw_analysis)
-pdw_add_test(analysis_data_analysis_test SOURCES data_analysis_test.cpp LIBS pdw_analysis)
+pdw_add_test(analysis_data_analysis_test SOURCES data_analysis_test.cpp LIBS pdw_analysis_gtest)
 pdw_add_test(analysis_trajectory_sections_test SOURCES trajectory_sections_test.cpp LIBS pdw_analysis)

@@ -175,3 +175,22 @@ TEST(DataTable, SeriesTakesTimesFromTheTimeColumn) {
 
 }  // namespace
 }  // namespace pdw::analysis
+
+#include "analysis/gtest_periodicity.hpp"
+
+namespace pdw::analysis {
+namespace {
+
+TEST(DataAnalysisAssertions, MeasuredSectionsAreJudgedOnTheirNoiseFloor) {
+  const MeasuredSections measured(walk(500, 1e-3, 0, 8));
+  EXPECT_TRUE(IsPeriodicAndStable(measured));
+  EXPECT_TRUE(HasPeriod(measured, 1));
+  // The same sections as a simulated walk: the 1e-6 tolerance finds no period in 1e-3 noise.
+  EXPECT_FALSE(IsPeriodicAndStable(static_cast<const GaitSeries&>(measured)));
+  const auto few = IsPeriodicAndStable(MeasuredSections(walk(12, 1e-3, 0, 8)));
+  EXPECT_FALSE(few);
+  EXPECT_NE(std::string(few.message()).find("12 sections, the analysis needs at least 31"), std::string::npos) << few.message();
+}
+
+}  // namespace
+}  // namespace pdw::analysis

@@ -11,3 +11,6 @@ target_compile_definitions(bench_sweep PRIVATE PDW_SOURCE_ROOT="${PDW_SOURCE_ROO
 add_executable(bench_data_estimates data_estimates_bench.cpp)
 target_link_libraries(bench_data_estimates PRIVATE pdw_evolve pdw_io)
 target_compile_definitions(bench_data_estimates PRIVATE PDW_SOURCE_ROOT="${PDW_SOURCE_ROOT}")
+# pdw analyse --data / --trajectory's cost targets: 10^5 sections <= 2 s, Rosenstein on 10^5 samples <= 10 s.
+add_executable(bench_data data_bench.cpp)
+target_link_libraries(bench_data PRIVATE pdw_analysis)
