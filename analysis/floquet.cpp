@@ -86,6 +86,10 @@ MultiplierEstimate estimate_multipliers(const std::vector<Eigen::VectorXd>& sect
   const auto& sigma = svd.singularValues();
   int rank = 0;
   while (rank < sigma.size() && sigma(rank) > settings.lsq_rank_tolerance * sigma(0)) ++rank;
+  if (rank == 0) {  // every deviation is 0 (an EigenSolver of a 0 x 0 matrix would crash)
+    e.failure = "the transient's deviations are all 0";
+    return e;
+  }
   if (e.samples < rank + 2) {
     e.failure = std::to_string(e.samples) + " transient steps above the noise floor for a " +
                 std::to_string(rank) + "-dimensional fit";

@@ -2,10 +2,11 @@
 # LLVMFuzzerTestOneInput linked with fuzz_driver.cpp; the suite runs each over its corpus and a few
 # thousand mutants (tests/fuzz/run: a million).
 set(PDW_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-set(pdw_fuzz_targets walker_file experiment_config checkpoint cli)
+set(pdw_fuzz_targets walker_file experiment_config checkpoint cli data_table)
 set(pdw_fuzz_libs_walker_file pdw_io)
 set(pdw_fuzz_libs_experiment_config pdw_io)
 set(pdw_fuzz_libs_checkpoint pdw_io pdw_ga)
+set(pdw_fuzz_libs_data_table pdw_io)
 # The command line: pdw's commands as pdw links them (src/app's pdw_cli: all of src/app but main.cpp).
 set(pdw_fuzz_libs_cli pdw_cli)
 # Seeds beyond tests/fuzz/corpus/NAME: the files pdw ships.
@@ -13,11 +14,13 @@ file(GLOB pdw_fuzz_seeds_walker_file ${PDW_SOURCE_ROOT}/assets/walkers/*.json ${
 file(GLOB pdw_fuzz_seeds_experiment_config ${PDW_SOURCE_ROOT}/assets/configs/*.toml ${PDW_SOURCE_ROOT}/docs/results/*.toml)
 set(pdw_fuzz_seeds_checkpoint "")
 set(pdw_fuzz_seeds_cli "")
+set(pdw_fuzz_seeds_data_table "")
 # Mutants per target in the suite's short run (about a second each in a release build).
 set(pdw_fuzz_runs_walker_file 20000)
 set(pdw_fuzz_runs_experiment_config 20000)
 set(pdw_fuzz_runs_checkpoint 3000)
 set(pdw_fuzz_runs_cli 3000)
+set(pdw_fuzz_runs_data_table 20000)
 
 foreach(t ${pdw_fuzz_targets})
   add_executable(fuzz_${t} fuzz_${t}.cpp fuzz_driver.cpp)
