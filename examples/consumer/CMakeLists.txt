@@ -21,3 +21,9 @@ target_compile_definitions(walker_periodicity_test PRIVATE
 enable_testing()
 include(GoogleTest)
 gtest_discover_tests(walker_periodicity_test)
+
+# Measured data: sections from a file, judged on their own noise floor (pdw::io reads the table).
+add_executable(data_periodicity_test data_periodicity_test.cpp)
+target_link_libraries(data_periodicity_test PRIVATE pdw::io pdw::analysis_gtest GTest::gtest_main)
+target_compile_definitions(data_periodicity_test PRIVATE PDW_EXAMPLE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(data_periodicity_test)
