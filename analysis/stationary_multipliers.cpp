@@ -67,13 +67,19 @@ double rms_max(const Eigen::MatrixXd& columns) {  // RMS over columns, the large
   return std::sqrt((columns.array().square().rowwise().sum() / static_cast<double>(columns.cols())).maxCoeff());
 }
 
-// The lag-2 instrumental estimate, from the centred deviations of one phase.
-std::vector<std::complex<double>> instrumental(const Eigen::MatrixXd& z) {
+// The lag-2 instrumental estimate from the centred deviations of one phase, over the triples
+// m = 0 .. n-3 each counted weight[m] times (empty: once): z(m+1) = A z(m) + e(m) gives
+// C(2) = A C(1), with the measurement noise out of both.
+std::vector<std::complex<double>> instrumental(const Eigen::MatrixXd& z, const std::vector<int>& weight = {}) {
   const auto n = z.cols();
   if (n < 3) return {};
-  // z(m+1) = A z(m) + e(m): C(2) = A C(1), with the measurement noise out of both.
-  const Eigen::MatrixXd c1 = z.middleCols(1, n - 2) * z.leftCols(n - 2).transpose();
-  const Eigen::MatrixXd c2 = z.rightCols(n - 2) * z.leftCols(n - 2).transpose();
+  Eigen::MatrixXd c1 = Eigen::MatrixXd::Zero(z.rows(), z.rows()), c2 = c1;
+  for (Eigen::Index m = 0; m + 2 < n; ++m) {
+    const double w = weight.empty() ? 1.0 : weight[m];
+    if (w == 0) continue;
+    c1.noalias() += w * z.col(m + 1) * z.col(m).transpose();
+    c2.noalias() += w * z.col(m + 2) * z.col(m).transpose();
+  }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(c1.transpose());
   if (!lu.isInvertible()) return {};
   const Eigen::MatrixXd j = lu.solve(c2.transpose()).transpose();
@@ -148,7 +154,7 @@ StationaryMultipliers fit_stationary_multipliers(const std::vector<Eigen::Vector
   std::mt19937_64 rng(settings.seed);
   std::uniform_int_distribution<int> pick(0, pairs - 1);
   std::vector<std::vector<double>> moduli(e.values.size());
-  std::vector<double> max_moduli;
+  std::vector<double> max_moduli, instrumental_moduli;
   std::vector<int> weight(static_cast<std::size_t>(pairs));
   for (int s = 0; s < settings.bootstrap_samples; ++s) {
     std::fill(weight.begin(), weight.end(), 0);
@@ -161,6 +167,7 @@ StationaryMultipliers fit_stationary_multipliers(const std::vector<Eigen::Vector
     if (values.size() != e.values.size()) continue;
     for (std::size_t i = 0; i < values.size(); ++i) moduli[i].push_back(std::abs(values[i]));
     max_moduli.push_back(max_modulus(values));
+    if (const auto iv = instrumental(z, weight); !iv.empty()) instrumental_moduli.push_back(max_modulus(iv));
   }
   f.bootstrap_samples = static_cast<int>(max_moduli.size());
   const double tail = (1.0 - settings.confidence) / 2.0;
@@ -173,11 +180,15 @@ StationaryMultipliers fit_stationary_multipliers(const std::vector<Eigen::Vector
 
   f.instrumental_values = instrumental(z);
   f.instrumental_max_modulus = max_modulus(f.instrumental_values);
+  f.instrumental_low = percentile(instrumental_moduli, tail);
+  f.instrumental_high = percentile(instrumental_moduli, 1.0 - tail);
   std::vector<std::string> warnings;
-  if (!f.instrumental_values.empty() &&
-      (f.instrumental_max_modulus > f.max_modulus_high || f.instrumental_max_modulus < f.max_modulus_low))
+  // The two estimates disagree when their intervals do not overlap.
+  if (!f.instrumental_values.empty() && !instrumental_moduli.empty() &&
+      (f.instrumental_low > f.max_modulus_high || f.instrumental_high < f.max_modulus_low))
     warnings.push_back("the lag-2 instrumental estimate, unbiased under white measurement noise, gives max |lambda| = " +
-                       significant_text(f.instrumental_max_modulus, 4) + ", outside the least-squares interval [" +
+                       significant_text(f.instrumental_max_modulus, 4) + " [" + significant_text(f.instrumental_low, 4) + ", " +
+                       significant_text(f.instrumental_high, 4) + "], apart from the least-squares interval [" +
                        significant_text(f.max_modulus_low, 4) + ", " + significant_text(f.max_modulus_high, 4) +
                        "]: measurement noise (which pulls least squares toward 0, Ahn & Hogan 2015) or a map nonlinear at the "
                        "scale of the deviations makes the estimate unreliable");

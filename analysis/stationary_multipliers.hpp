@@ -7,10 +7,12 @@
 // a fixed seed) gives each modulus a percentile interval.  Measurement noise biases least squares
 // toward 0 (errors in the regressor, Ahn & Hogan 2015): the lag-2 instrumental estimate
 // J_iv = C(2) C(1)^-1 (C(k) the lag-k covariance of the deviations) is unbiased under white
-// measurement noise, and when it falls outside the interval the estimate carries a warning (the
-// disagreement also shows a map that is nonlinear at the scale of the deviations).
+// measurement noise; when the two bootstrap intervals (the same resamples) do not overlap the
+// estimate carries a warning (the disagreement also shows a map nonlinear at the scale of the
+// deviations).
 
 #include <Eigen/Core>
+#include <cmath>
 #include <complex>
 #include <cstdint>
 #include <string>
@@ -44,6 +46,7 @@ struct StationaryMultipliers {
   double max_modulus_low = 0.0, max_modulus_high = 0.0;
   std::vector<std::complex<double>> instrumental_values;  // the lag-2 estimate (empty if singular)
   double instrumental_max_modulus = 0.0;
+  double instrumental_low = NAN, instrumental_high = NAN;  // its bootstrap interval (the same resamples)
   double deviation_scale = 0.0;         // RMS |S(m) - S*| over the pairs (max over coordinates)
   double residual_scale = 0.0;          // RMS of the fit's residuals (max over coordinates)
   std::string bias_warning;             // empty unless the estimate is probably biased

@@ -104,6 +104,7 @@ json data_gait_json(const analysis::DataAnalysis& d, const json& source, const a
       {"modulus_intervals", interval_pairs(f.modulus_low, f.modulus_high)},
       {"max_modulus_interval", {io::json_number(f.max_modulus_low), io::json_number(f.max_modulus_high)}},
       {"instrumental_multipliers", io::json_complex(f.instrumental_values)},
+      {"instrumental_max_modulus_interval", {io::json_number(f.instrumental_low), io::json_number(f.instrumental_high)}},
       {"deviation_rms", io::json_number(f.deviation_scale)},
       {"residual_rms", io::json_number(f.residual_scale)},
       {"bias_warning", f.bias_warning.empty() ? json(nullptr) : json(f.bias_warning)}};
