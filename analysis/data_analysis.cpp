@@ -23,6 +23,7 @@ std::pair<double, int> estimate_noise_floor(const std::vector<Eigen::VectorXd>& 
 // Stability from the bootstrap interval of the largest modulus, as the verdict reads it.
 void judge_estimated_stability(DataAnalysis& d) {
   auto& g = d.gait;
+  if (d.multipliers_from_transient) return;  // analyse_gait judged it from the same estimate
   const auto& f = d.multipliers;
   g.estimated_multipliers = f.estimate;
   g.stability_known = false;
@@ -42,6 +43,12 @@ void add_estimate_reasons(DataAnalysis& d) {
   const auto& f = d.multipliers;
   auto& reasons = d.verdict.reasons;
   if (d.gait.outcome != GaitOutcome::periodic) return;
+  if (d.multipliers_from_transient) {
+    reasons.push_back("multipliers estimated from the decay of the transient (" +
+                      std::to_string(d.transient_multipliers.samples) + " stride pairs; " + f.estimate.failure +
+                      ", as noise-free data that converge do): no bootstrap interval");
+    return;
+  }
   if (!f.estimate.ok) {
     reasons.push_back("no multipliers estimated: " + f.estimate.failure);
     return;
@@ -111,7 +118,10 @@ DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettin
   d.gait.noise_floor = d.noise_floor;
   if (d.gait.outcome == GaitOutcome::periodic)
     d.multipliers = fit_stationary_multipliers(series.sections, d.gait.transient_steps, d.gait.period, settings.fit);
-  else
+  d.transient_multipliers = d.gait.estimated_multipliers;
+  d.multipliers_from_transient = d.gait.outcome == GaitOutcome::periodic && !d.multipliers.estimate.ok &&
+                                 d.transient_multipliers.ok && d.gait.transient_steps > 0;
+  if (d.gait.outcome != GaitOutcome::periodic)
     d.multipliers.estimate.failure = "the gait is not periodic";
   judge_estimated_stability(d);
   d.verdict = judge(d.gait);

@@ -8,7 +8,9 @@
 // transient, return maps).  The multipliers are then estimated from the strides after the
 // transient (stationary_multipliers.hpp), and the gait is stable when the whole bootstrap interval
 // of the largest modulus is inside the unit circle, unstable when it is all outside, and of
-// unknown stability when it straddles 1 (the verdict says which).
+// unknown stability when it straddles 1 (the verdict says which).  Noise-free sections that
+// converge leave too few strides after the transient: their multipliers come from the decay of the
+// transient instead (analyse_gait's least squares, no interval), and say so.
 // What data cannot tell: a chaotic wander smaller than noise_factor x its own scatter reads as a
 // noisy period-k gait; the noise floor is reported so it can be judged against the gait's size.
 
@@ -34,6 +36,11 @@ struct DataAnalysis {
   int noise_floor_period = 1;               // the k it was estimated at
   bool tolerance_from_data = true;
   StationaryMultipliers multipliers;        // fitted when the gait is periodic
+  // Noise-free sections (another simulator's) converge, and too few strides are left after the
+  // transient for the fit: then the multipliers are analyse_gait's fit of the transient's decay
+  // (gait.estimated_multipliers), with no bootstrap interval.
+  bool multipliers_from_transient = false;
+  MultiplierEstimate transient_multipliers;  // analyse_gait's fit of the transient (ok or why not)
   PeriodicityVerdict verdict;               // judge(gait) plus the estimate's interval and warnings
 };
 

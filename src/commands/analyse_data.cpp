@@ -81,11 +81,12 @@ json lyapunov_json(const analysis::LyapunovEstimate& e) {
 json data_gait_json(const analysis::DataAnalysis& d, const json& source, const analysis::LyapunovEstimate* lyapunov) {
   json j = io::gait_json(d.gait, source);
   const auto& f = d.multipliers;
-  const auto& e = f.estimate;
+  const auto& e = d.multipliers_from_transient ? d.transient_multipliers : f.estimate;
   j["noise_floor"] = io::json_number(d.noise_floor);
   j["noise_floor_from"] = "data: RMS scatter of the last quarter of the sections about their phase means";
   j["tolerance_from_data"] = d.tolerance_from_data;
-  j["fixed_point"] = e.ok ? io::json_vector(f.fixed_point) : json(nullptr);
+  // From the transient's decay, the fit's reference is the last section (the converged state).
+  j["fixed_point"] = !e.ok ? json(nullptr) : io::json_vector(d.multipliers_from_transient ? d.gait.series.sections.back() : f.fixed_point);
   j["floquet_multipliers"] = e.ok ? io::json_complex(e.values) : json::array();
   j["floquet_multiplier_pinned"] = json(std::vector<bool>(e.ok ? e.values.size() : 0, false));
   j["floquet_multipliers_estimated"] = true;
@@ -93,7 +94,9 @@ json data_gait_json(const analysis::DataAnalysis& d, const json& source, const a
   j["multiplier_estimate"] = {
       {"ok", e.ok},
       {"failure", e.ok ? json(nullptr) : json(e.failure)},
-      {"method", "least squares on S(k+1) - S* = J (S(k) - S*) over the strides after the transient"},
+      {"method", d.multipliers_from_transient
+                     ? "least squares on the decay of the transient (noise-free data; no bootstrap interval)"
+                     : "least squares on S(k+1) - S* = J (S(k) - S*) over the strides after the transient"},
       {"strides", e.samples},
       {"strides_needed", f.pairs_needed},
       {"first_section", f.first},
@@ -138,8 +141,10 @@ AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
                   std::to_string(series->sections.front().size()) + "-coordinate map, and one)");
     result.sections = analysis::analyse_sections(*series, settings);
     const auto& e = result.sections->multipliers.estimate;
-    if (result.sections->gait.outcome == analysis::GaitOutcome::periodic && !e.ok && e.samples < result.sections->multipliers.pairs_needed)
-      bad_request(table.source + ": " + e.failure);
+    if (result.sections->gait.outcome == analysis::GaitOutcome::periodic && !e.ok && !result.sections->multipliers_from_transient &&
+        e.samples < result.sections->multipliers.pairs_needed)
+      bad_request(table.source + ": " + e.failure + "; nor from the decay of the transient: " +
+                  result.sections->transient_multipliers.failure);
     result.verdict = result.sections->verdict;
   }
   if (trajectory) {

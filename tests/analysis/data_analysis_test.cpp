@@ -126,6 +126,18 @@ TEST(DataAnalysis, TooFewSectionsSayHowManyTheFitNeeds) {
   EXPECT_FALSE(d.verdict.periodic_and_stable());
 }
 
+TEST(DataAnalysis, NoiseFreeConvergingSectionsTakeTheirMultipliersFromTheTransient) {
+  // Another simulator's sections converging from 0.01 off: 40 sections leave too few after the
+  // transient for the stationary fit, and the decay of the transient gives the eigenvalues.
+  const auto d = analyse_sections(walk(40, 0, 0, 9));
+  EXPECT_EQ(d.gait.period, 1);
+  ASSERT_TRUE(d.multipliers_from_transient) << d.verdict.explanation();
+  ASSERT_TRUE(d.transient_multipliers.ok);
+  EXPECT_NEAR(d.transient_multipliers.max_modulus, std::abs(eigenvalues_of_map[0]), 1e-3);
+  EXPECT_TRUE(d.verdict.periodic_and_stable()) << d.verdict.explanation();
+  EXPECT_NE(d.verdict.explanation().find("from the decay of the transient"), std::string::npos);
+}
+
 TEST(DataAnalysis, GivenToleranceReplacesTheEstimate) {
   DataAnalysisSettings s;
   s.tolerance = 1e-9;  // far below the noise: never periodic
