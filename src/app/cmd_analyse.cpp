@@ -55,6 +55,8 @@ void add_analyse(CLI::App& app) {
   auto data = std::make_shared<pdw::commands::AnalyseDataRequest>();
   pdw::app::add_analyse_data_flags(*cmd, *data);
   cmd->callback([o, data, assert_periodic] {
+    if (pdw::app::wants_data(*data) && !o->walker.file.empty())
+      throw CommandFailed("pdw analyse: --data / --trajectory take no WALKER.json (got '" + o->walker.file + "')", 2);
     if (pdw::app::wants_data(*data)) return pdw::app::run_analyse_data(*data, o->overrides.tolerance, o->out, *assert_periodic);
     run_analyse(*o, *assert_periodic);
   });

@@ -143,8 +143,10 @@ AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
     const auto& e = result.sections->multipliers.estimate;
     if (result.sections->gait.outcome == analysis::GaitOutcome::periodic && !e.ok && !result.sections->multipliers_from_transient &&
         e.samples < result.sections->multipliers.pairs_needed)
-      bad_request(table.source + ": " + e.failure + "; nor from the decay of the transient: " +
-                  result.sections->transient_multipliers.failure);
+      // The file is long enough; what is left after the transient is not: the work fails (exit 1).
+      unsuccessful(table.source + ": the sections settle only after section " +
+                   std::to_string(result.sections->gait.transient_steps) + " of " + std::to_string(series->sections.size()) +
+                   ": " + e.failure + "; nor from the decay of the transient: " + result.sections->transient_multipliers.failure);
     result.verdict = result.sections->verdict;
   }
   if (trajectory) {

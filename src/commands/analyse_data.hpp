@@ -41,7 +41,8 @@ struct AnalyseDataResult {
 };
 
 // Failure::bad_request for a request naming neither or both files, an event without a
-// trajectory, or fewer sections than the estimate needs (saying how many it needs); io::InputError / std::invalid_argument (passed through) for a bad table.
+// trajectory, or fewer sections than the estimate needs (saying how many it needs);
+// Failure::unsuccessful when a periodic gait's transient leaves too few for either fit; io::InputError / std::invalid_argument (passed through) for a bad table.
 AnalyseDataResult analyse_data(const AnalyseDataRequest& request);
 
 // gait.json for the sections (gait_json's schema; the multipliers are the estimates, with how
