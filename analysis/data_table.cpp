@@ -75,25 +75,37 @@ void check_analysable(const DataTable& t, const std::vector<int>& columns) {
   }
 }
 
+GaitSeries measured_series(std::vector<std::string> coordinates, std::vector<Eigen::VectorXd> sections,
+                           std::vector<double> times) {
+  GaitSeries s;
+  s.coordinates = std::move(coordinates);
+  s.sections = std::move(sections);
+  s.heel_strike_times = std::move(times);
+  for (std::size_t i = 1; i < s.heel_strike_times.size(); ++i)
+    s.step_periods.push_back(s.heel_strike_times[i] - s.heel_strike_times[i - 1]);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.step_lengths.assign(s.step_periods.size(), nan);
+  s.energy_lost.assign(s.step_periods.size(), nan);
+  return s;
+}
+
 GaitSeries series_from_table(const DataTable& t, const std::vector<std::string>& names) {
   const std::vector<int> use = state_columns(t, names);
   check_analysable(t, use);
   const std::size_t n = t.rows();
   const int tc = t.time_column();
-  GaitSeries s;
-  for (int c : use) s.coordinates.push_back(t.columns[c]);
-  s.sections.reserve(n);
+  std::vector<std::string> coordinates;
+  for (int c : use) coordinates.push_back(t.columns[c]);
+  std::vector<Eigen::VectorXd> sections;
+  std::vector<double> times;
+  sections.reserve(n);
   for (std::size_t r = 0; r < n; ++r) {
     Eigen::VectorXd x(static_cast<Eigen::Index>(use.size()));
     for (std::size_t i = 0; i < use.size(); ++i) x(static_cast<Eigen::Index>(i)) = t.at(r, use[i]);
-    s.sections.push_back(std::move(x));
-    s.heel_strike_times.push_back(tc >= 0 ? t.at(r, tc) : static_cast<double>(r));
-    if (r > 0) s.step_periods.push_back(s.heel_strike_times[r] - s.heel_strike_times[r - 1]);
+    sections.push_back(std::move(x));
+    times.push_back(tc >= 0 ? t.at(r, tc) : static_cast<double>(r));
   }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  s.step_lengths.assign(s.step_periods.size(), nan);
-  s.energy_lost.assign(s.step_periods.size(), nan);
-  return s;
+  return measured_series(std::move(coordinates), std::move(sections), std::move(times));
 }
 
 }  // namespace pdw::analysis

@@ -38,6 +38,11 @@ std::vector<int> state_columns(const DataTable& table, const std::vector<std::st
 // of `columns` is constant (a constant coordinate carries no dynamics and makes the fit singular).
 void check_analysable(const DataTable& table, const std::vector<int>& columns);
 
+// Sections with their times and nothing else known: step periods the times' differences, step
+// lengths and energies lost NaN.
+GaitSeries measured_series(std::vector<std::string> coordinates, std::vector<Eigen::VectorXd> sections,
+                           std::vector<double> times);
+
 // One section per row: the `columns` (default: all but time) in order, heel-strike times from the
 // time column (else the row number), step periods their differences, step lengths and energies
 // unknown (NaN).  Checks the table with check_analysable first.

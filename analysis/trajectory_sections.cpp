@@ -98,17 +98,12 @@ GaitSeries sections_from_trajectory(const DataTable& t, const SectionEvent& e, c
                                 "' never fires in " + std::to_string(t.rows()) + " samples ('" + e.column +
                                 "' ranges over [" + significant_text(lo, 6) + ", " + significant_text(hi, 6) + "])");
   }
-  GaitSeries s;
-  for (int k : use) s.coordinates.push_back(t.columns[k]);
-  for (std::size_t i = 0; i < events.times.size(); ++i) {
-    s.sections.push_back(Eigen::Map<const Eigen::VectorXd>(events.states[i].data(), static_cast<Eigen::Index>(use.size())));
-    s.heel_strike_times.push_back(events.times[i]);
-    if (i > 0) s.step_periods.push_back(events.times[i] - events.times[i - 1]);
-  }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  s.step_lengths.assign(s.step_periods.size(), nan);
-  s.energy_lost.assign(s.step_periods.size(), nan);
-  return s;
+  std::vector<std::string> coordinates;
+  for (int k : use) coordinates.push_back(t.columns[k]);
+  std::vector<Eigen::VectorXd> sections;
+  for (const auto& state : events.states)
+    sections.emplace_back(Eigen::Map<const Eigen::VectorXd>(state.data(), static_cast<Eigen::Index>(state.size())));
+  return measured_series(std::move(coordinates), std::move(sections), events.times);
 }
 
 }  // namespace pdw::analysis
