@@ -1,9 +1,11 @@
 // Users' tables: CSV (streamed) and JSON read into a DataTable, and every kind of bad file refused
 // with the file, line, column and cell named: ragged rows, cells that are not numbers, NaN and
 // infinity, empty or repeated header names, no rows.  A large CSV is parsed in about the memory of
-// its numbers, not its text.
+// its numbers, not its text (measured in a child process).
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -100,9 +102,32 @@ long peak_kib() {
   return u.ru_maxrss;
 }
 
+// The growth of the peak memory while `file` is read, in a child process: its peak starts at its
+// resident size when forked, whatever this process's own peak was before.
+double growth_kib_reading(const std::filesystem::path& file, std::size_t& rows, std::size_t& cells) {
+  int out[2];
+  if (pipe(out) != 0) return -1;
+  const pid_t child = fork();
+  if (child == 0) {
+    const long before = peak_kib();
+    const auto t = read_data_table(file);
+    const double result[3] = {static_cast<double>(peak_kib() - before), static_cast<double>(t.rows()),
+                              static_cast<double>(t.values.size())};
+    (void)!write(out[1], result, sizeof result);
+    _exit(0);
+  }
+  double result[3] = {-1, 0, 0};
+  (void)!read(out[0], result, sizeof result);
+  waitpid(child, nullptr, 0);
+  close(out[0]);
+  close(out[1]);
+  rows = static_cast<std::size_t>(result[1]);
+  cells = static_cast<std::size_t>(result[2]);
+  return result[0];
+}
+
 // 300,000 rows of 5 %.17g cells (~28 MB of text) parse in the memory of their numbers (12 MB, 8
-// bytes a cell): reading the text whole first would need both.  (ctest runs each test in a process
-// of its own, so the peak before is this test's.)
+// bytes a cell): reading the text whole first would need both.
 TEST(DataTableFile, LargeCsvIsStreamed) {
   const auto file = std::filesystem::temp_directory_path() / "pdw_large_table.csv";
   {
@@ -116,12 +141,11 @@ TEST(DataTableFile, LargeCsvIsStreamed) {
     }
   }
   const double text_kib = static_cast<double>(std::filesystem::file_size(file)) / 1024;
-  const long before = peak_kib();
-  const auto t = read_data_table(file);
-  const double grown = static_cast<double>(peak_kib() - before);
-  ASSERT_EQ(t.rows(), 300000u);
-  const double numbers_kib = 8.0 * t.values.size() / 1024;
-  EXPECT_GT(grown, 0.8 * numbers_kib);  // the measurement sees the table
+  std::size_t rows = 0, cells = 0;
+  const double grown = growth_kib_reading(file, rows, cells);
+  ASSERT_EQ(rows, 300000u);
+  const double numbers_kib = 8.0 * static_cast<double>(cells) / 1024;
+  EXPECT_GT(grown, 0.5 * numbers_kib);  // the measurement sees the table (freed pages it reuses are not counted)
   EXPECT_LT(grown, numbers_kib + 0.3 * text_kib) << "text " << text_kib << " KiB, numbers " << numbers_kib << " KiB";
   std::filesystem::remove(file);
 }
