@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/periodicity.hpp"
 #include "core/number_text.hpp"
 
 namespace pdw::analysis {
@@ -115,6 +116,11 @@ DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettin
     s.periodicity_tolerance = s.transient_tolerance = settings.noise_factor * floor;
   }
   d.gait = analyse_gait(series, nullptr, s);
+  for (auto [factor, period] : {std::pair{0.5, &d.period_at_half_tolerance}, std::pair{2.0, &d.period_at_double_tolerance}}) {
+    AnalysisSettings t = s;
+    t.periodicity_tolerance *= factor;
+    *period = series.fell ? 0 : detect_period(series.sections, t);
+  }
   d.gait.noise_floor = d.noise_floor;
   if (d.gait.outcome == GaitOutcome::periodic)
     d.multipliers = fit_stationary_multipliers(series.sections, d.gait.transient_steps, d.gait.period, settings.fit);
@@ -126,6 +132,15 @@ DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettin
   judge_estimated_stability(d);
   d.verdict = judge(d.gait);
   add_estimate_reasons(d);
+  // Below the noise, half the tolerance may find no period at all: that is no contradiction.
+  const bool half_differs = d.period_at_half_tolerance != 0 && d.period_at_half_tolerance != d.gait.period;
+  if (half_differs || d.period_at_double_tolerance != d.gait.period) {
+    d.verdict.stable = false;  // periodic_and_stable() is false: the period is the tolerance's, not the data's
+    d.verdict.reasons.push_back("the period depends on the tolerance: " + std::to_string(d.period_at_half_tolerance) +
+                                " at " + shown(0.5 * s.periodicity_tolerance) + ", " + std::to_string(d.gait.period) + " at " +
+                                shown(s.periodicity_tolerance) + ", " + std::to_string(d.period_at_double_tolerance) + " at " +
+                                shown(2 * s.periodicity_tolerance) + " (0: none)");
+  }
   return d;
 }
 

@@ -41,6 +41,10 @@ struct DataAnalysis {
   // (gait.estimated_multipliers), with no bootstrap interval.
   bool multipliers_from_transient = false;
   MultiplierEstimate transient_multipliers;  // analyse_gait's fit of the transient (ok or why not)
+  // The period at half and twice the tolerance (0: none): a period the data settle reads the same
+  // at twice the tolerance and the same or none (below the noise) at half; when not, the verdict
+  // says so and calls the gait not periodic and stable.
+  int period_at_half_tolerance = 0, period_at_double_tolerance = 0;
   PeriodicityVerdict verdict;               // judge(gait) plus the estimate's interval and warnings
 };
 

@@ -56,6 +56,26 @@ TEST(DataAnalysis, LinearMapWithProcessNoiseGivesItsEigenvaluesPeriodOneStable) 
   EXPECT_LT((d.multipliers.fixed_point - Eigen::Vector3d(0.2, -0.2, 0.4)).lpNorm<Eigen::Infinity>(), 3e-4);
   EXPECT_TRUE(d.multipliers.bias_warning.empty()) << d.multipliers.bias_warning;
   EXPECT_TRUE(d.tolerance_from_data);
+  EXPECT_TRUE(d.period_at_half_tolerance == 1 || d.period_at_half_tolerance == 0);
+  EXPECT_EQ(d.period_at_double_tolerance, 1);
+}
+
+TEST(DataAnalysis, APeriodThatDependsOnTheToleranceIsNotAVerdict) {
+  // A period-2 alternation of 0.05 under noise 0.005: the tolerance (8x the scatter) hovers at the
+  // alternation, so halving or doubling it changes the period.
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> w(0.0, 1.0);
+  DataTable t;
+  t.columns = {"x"};
+  for (int n = 0; n < 400; ++n) t.values.push_back((n % 2 ? 0.025 : -0.025) + 0.005 * w(rng));
+  DataAnalysisSettings s;
+  s.noise_factor = 2.0;
+  const auto d = analyse_sections(series_from_table(t), s);
+  const bool settled = (d.period_at_half_tolerance == 0 || d.period_at_half_tolerance == d.gait.period) &&
+                       d.period_at_double_tolerance == d.gait.period;
+  EXPECT_FALSE(settled) << d.verdict.explanation();
+  EXPECT_FALSE(d.verdict.periodic_and_stable());
+  EXPECT_NE(d.verdict.explanation().find("the period depends on the tolerance"), std::string::npos);
 }
 
 TEST(DataAnalysis, BootstrapIntervalCoversTheMapsModulusAsOftenAsItSays) {
