@@ -33,12 +33,13 @@ kneed::Mechanism mechanism(const json& doc, const std::string& source) {
   reject_unknown_keys(foot, {"radius", "forward"}, source, "mechanism.foot.");
   out.foot = {number(foot, "radius", source, "mechanism.foot."), number(foot, "forward", source, "mechanism.foot.")};
   out.hip_mass = number(m, "hip_mass", source, "mechanism.");
-  if (!m.contains("knees")) fail(source, "missing key 'mechanism.knees' (\"free\", \"locked\" or \"stance_latch\")");
+  const std::string modes = "\"free\", \"locked\", \"stance_latch\" or \"bilateral_latch\"";
+  if (!m.contains("knees")) fail(source, "missing key 'mechanism.knees' (" + modes + ")");
   const json& knees = m["knees"];
   if (knees == "locked") out.knees_locked = true;
   else if (knees == "stance_latch") out.stance_knee_latch = true;
-  else if (knees != "free")
-    fail(source, "'mechanism.knees' is " + shown(knees) + ", expected \"free\", \"locked\" or \"stance_latch\"");
+  else if (knees == "bilateral_latch") out.stance_knee_latch = out.latch_holds_heel_strike = true;
+  else if (knees != "free") fail(source, "'mechanism.knees' is " + shown(knees) + ", expected " + modes);
   out.slope = number(doc, "slope", source, "");
   out.gravity = number(doc, "gravity", source, "");
   try {
@@ -103,6 +104,16 @@ KneedWalkerFile load_kneed_walker_file(const std::filesystem::path& path, bool a
   return parse_kneed_walker(text, path.string(), allow_out_of_range);
 }
 
+namespace {
+
+const char* knees_text(const kneed::Mechanism& m) {
+  if (m.knees_locked) return "locked";
+  if (m.latch_holds_heel_strike) return "bilateral_latch";
+  return m.stance_knee_latch ? "stance_latch" : "free";
+}
+
+}  // namespace
+
 json mechanism_to_json(const kneed::Mechanism& m) {
   auto segment = [](const kneed::Segment& s) {
     return json{{"length", s.length}, {"mass", s.mass}, {"com_along", s.com_along}, {"com_across", s.com_across},
@@ -112,7 +123,7 @@ json mechanism_to_json(const kneed::Mechanism& m) {
           {"shank", segment(m.shank)},
           {"foot", {{"radius", m.foot.radius}, {"forward", m.foot.forward}}},
           {"hip_mass", m.hip_mass},
-          {"knees", m.knees_locked ? "locked" : m.stance_knee_latch ? "stance_latch" : "free"}};
+          {"knees", knees_text(m)}};
 }
 
 evolve::KneedWalker kneed_walker(const KneedWalkerFile& file) {

@@ -12,7 +12,7 @@
 //       "shank": { "length": 0.5, "mass": 0, "com_along": 0, "com_across": 0, "inertia": 0 },
 //       "foot": { "radius": 0, "forward": 0 },
 //       "hip_mass": 10,
-//       "knees": "locked" },                 ("free", "locked" or "stance_latch")
+//       "knees": "locked" },                 ("free", "locked", "stance_latch" or "bilateral_latch")
 //     "slope": 0.0525, "gravity": 9.81,
 //     "start": { "stance_thigh": 0.27, "swing_thigh": -0.27, "swing_knee": 0,
 //                "stance_thigh_rate": -1.09, "swing_thigh_rate": -0.38, "swing_knee_rate": 0 },

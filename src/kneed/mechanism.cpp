@@ -32,6 +32,8 @@ void validate(const Mechanism& m) {
   if (!(m.total_mass() > 0.0)) bad("total mass", m.total_mass(), "> 0");
   if (!(std::abs(m.slope) < std::numbers::pi / 2)) bad("slope", m.slope, "an angle within (-pi/2, pi/2)");
   if (!(m.gravity > 0.0 && std::isfinite(m.gravity))) bad("gravity", m.gravity, "> 0");
+  if (m.latch_holds_heel_strike && !m.stance_knee_latch)
+    throw std::invalid_argument("mechanism: latch_holds_heel_strike is set without stance_knee_latch, expected it only with a stance latch");
   if (!m.knees_locked) {
     // The swing shank turning about its knee must have inertia, or its acceleration is undefined.
     const double about_knee = m.shank.inertia + m.shank.mass * (m.shank.com_along * m.shank.com_along +

@@ -36,6 +36,11 @@ struct Mechanism {
   // A stance knee latches straight at its knee strike and unlatches when its leg starts to swing
   // (the ODE walker's `stance_knee_latch` option, after McGeer's and Garcia et al.'s kneed walkers).
   bool stance_knee_latch = false;
+  // With stance_knee_latch: the latch is bilateral through the heel strike too, as McGeer (1990)
+  // and Hsu Chen (MIT 2007) model it.  The trailing stance knee stays locked through the heel
+  // strike's impulse (which may pull on it) and unlocks only after it, as the new swing knee.
+  // Without it the latch lets go just before the impulse and the knee meets it as a unilateral stop.
+  bool latch_holds_heel_strike = false;
   double slope = 0.0;       // γ [rad]
   double gravity = 1.0;     // |g|
 

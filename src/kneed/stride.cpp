@@ -606,8 +606,9 @@ class StrideRunner {
     const double landing_y = swing_contact_y();
     ImpactCandidates c;
     c.foot = {true, true};
-    // The old stance knee's latch lets go as its leg starts to swing.
-    r_.state.latched[0] = false;
+    // The old stance knee's latch lets go as its leg starts to swing: before the impulse (a
+    // unilateral stop meets it), or after it (the bilateral latch: it holds even if the impulse pulls).
+    if (!model_.mechanism.latch_holds_heel_strike) r_.state.latched[0] = false;
     c.knee = {mode(0), mode(1)};
     const Impact i = impact(c);
     event(EventKind::heel_strike, 1, landing_y, 0.0);
