@@ -11,6 +11,7 @@ namespace {
 void run_certify(const pdw::commands::CertifyRequest& request) {
   const auto& [c, written] = pdw::commands::certify(request, pdw::app::note_printer("pdw certify"));
   for (const auto& check : c.checks) std::cout << (check.passed ? "  pass  " : "  FAIL  ") << check.name << ": " << check.detail << "\n";
+  for (const auto& check : c.not_applicable) std::cout << "  n/a   " << check.name << ": " << check.detail << "\n";
   for (const auto& f : written) std::cerr << "pdw certify: wrote " << f.string() << "\n";
   std::cout << "pdw certify: " << request.walker.file << ": " << c.verdict_line() << "\n";
   if (!c.certified) throw pdw::app::CommandFailed("pdw certify: " + request.walker.file + " is not certified", 1);
@@ -19,8 +20,10 @@ void run_certify(const pdw::commands::CertifyRequest& request) {
 void add_certify(CLI::App& app) {
   auto o = std::make_shared<pdw::commands::CertifyRequest>();
   auto* cmd = app.add_subcommand(
-      "certify", "Certify a walker: periodic in ODE, orbit found, stable, the same in the exact model and at other settings");
-  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON, with genes)")->required();
+      "certify",
+      "Certify a walker: periodic in ODE, orbit found, stable, the same in the exact model and at other settings; "
+      "a mechanism file (the exact model only): periodic, orbit, stable, exact Jacobian, tighter tolerances");
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON: genes, or a mechanism for the exact model)")->required();
   cmd->add_option("--out", o->out, "Folder for certificate.json (default: none, the lines on stdout only)");
   pdw::app::add_setting_flag(*cmd, "--steps", o->settings.steps,
                              pdw::app::integer_setting(16, 100000, "steps", "Heel strikes of each free walk analysed"));

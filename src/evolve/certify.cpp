@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/fixed_point.hpp"
 #include "analysis/verdict.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
@@ -52,6 +53,21 @@ CertificateCheck same_verdict(const std::string& name, const std::string& what, 
   return c;
 }
 
+// periodic, orbit, stable: the walk of `model` ("ODE", "exact model").
+void add_walk_checks(Certificate& c, const std::string& model, const analysis::GaitAnalysis& g, int steps) {
+  const bool periodic = g.outcome == analysis::GaitOutcome::periodic;
+  c.checks.push_back({"periodic", periodic, model + " free walk of " + std::to_string(steps) + " steps: " + walk_words(g)});
+  std::string orbit = "Newton on P^" + std::to_string(g.orbit_period) + ": ";
+  if (!g.fixed_point) orbit += periodic ? "not run" : "not run (no period)";
+  else if (!g.fixed_point->converged) orbit += "did not converge (" + g.fixed_point->failure + ")";
+  else orbit += "converged, residual " + num(g.fixed_point->residual);
+  c.checks.push_back({"orbit", periodic && orbit_found(g), orbit});
+  const analysis::PeriodicityVerdict verdict = analysis::judge(g);
+  std::string stable = orbit_found(g) ? "max |λ| " + num(max_multiplier(g)) : "no multipliers";
+  if (!g.inconsistency.empty()) stable += " (inconsistent: " + g.inconsistency + ")";
+  c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
+}
+
 // The exact model's free walk from the walker's own start (section 4), with the exact Jacobian.
 struct ExactWalk {
   std::optional<analysis::GaitAnalysis> analysis;
@@ -81,6 +97,92 @@ void validate(const CertifySettings& s) {
   if (!(s.fixed_point_tolerance > 0)) bad("fixed_point_tolerance", s.fixed_point_tolerance, "> 0");
   if (!(s.dt_factor > 0 && s.dt_factor != 1)) bad("dt_factor", s.dt_factor, "> 0 and not 1");
   if (!(s.fd_step_factor > 0 && s.fd_step_factor != 1)) bad("fd_step_factor", s.fd_step_factor, "> 0 and not 1");
+  if (!(s.tolerance_factor > 0 && s.tolerance_factor < 1)) bad("tolerance_factor", s.tolerance_factor, "within (0, 1)");
+  if (!(s.max_step_factor > 0 && s.max_step_factor <= 1)) bad("max_step_factor", s.max_step_factor, "within (0, 1]");
+  if (!(s.jacobian_step > 0)) bad("jacobian_step", s.jacobian_step, "> 0");
+  if (!(s.jacobian_tolerance > 0)) bad("jacobian_tolerance", s.jacobian_tolerance, "> 0");
+}
+
+// The exact model's walk and its stride maps, plain and differentiated.
+struct ExactAnalysis {
+  analysis::StrideMap map, jacobian;
+  analysis::GaitAnalysis walk;
+};
+
+ExactAnalysis analyse_exact(const KneedWalker& walker, int steps) {
+  ExactAnalysis a{kneed_section_map(walker), kneed_section_jacobian(walker), {}};
+  a.walk = analysis::analyse_gait(kneed_gait_series(walker, steps), &a.map, analysis::AnalysisSettings{}, &a.jacobian);
+  return a;
+}
+
+// The section's knee coordinates (swing_knee and its rate) when the knee rests on its stop: a
+// one-sided coordinate there, whose exact column is the branch that keeps it on the stop
+// (kneed/stride_map.hpp) while a difference of −h would start it past the stop.
+constexpr int swing_knee = 2, swing_knee_rate = 5;
+bool one_sided(const Eigen::VectorXd& x, int j) {
+  return (j == swing_knee || j == swing_knee_rate) && x(swing_knee) == 0.0 && x(swing_knee_rate) == 0.0;
+}
+
+// The exact Jacobian of P^k at the orbit against central differences of the plain map.
+CertificateCheck jacobian_check(Certificate& c, const ExactAnalysis& a, const CertifySettings& s) {
+  CertificateCheck check{"jacobian", false, "no orbit"};
+  if (!orbit_found(a.walk)) return check;
+  const Eigen::VectorXd& x = a.walk.fixed_point->fixed_point;
+  const int k = a.walk.orbit_period;
+  const analysis::JacobianResult exact = analysis::exact_jacobian(a.jacobian, x, k);
+  if (!exact.ok) return {"jacobian", false, "the exact Jacobian failed: " + exact.failure};
+  double difference = 0.0;
+  int left_out = 0;
+  for (int j = 0; j < x.size(); ++j) {
+    if (one_sided(x, j)) {
+      ++left_out;
+      continue;
+    }
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(x.size(), j) * s.jacobian_step;
+    const analysis::StrideOutcome plus = analysis::iterate_stride(a.map, x + e, k), minus = analysis::iterate_stride(a.map, x - e, k);
+    if (!plus.ok || !minus.ok)
+      return {"jacobian", false, "the difference of column " + std::to_string(j) + " failed: " + (plus.ok ? minus : plus).failure};
+    const Eigen::VectorXd column = (plus.next - minus.next) / (2 * s.jacobian_step);
+    difference = std::max(difference, (column - exact.jacobian.col(j)).cwiseAbs().maxCoeff());
+  }
+  c.jacobian_norm = exact.jacobian.cwiseAbs().maxCoeff();
+  c.jacobian_difference = difference / std::max(1.0, c.jacobian_norm);
+  check.passed = c.jacobian_difference <= s.jacobian_tolerance;
+  check.detail = "exact J of P^" + std::to_string(k) + " against central differences (h " + num(s.jacobian_step) +
+                 "): max |J_fd - J| " + num(difference) + ", max |J| " + num(c.jacobian_norm) + " (tolerance " +
+                 num(s.jacobian_tolerance) + " x max(1, |J|))";
+  if (left_out > 0) check.detail += "; " + std::to_string(left_out) + " one-sided columns (the swing knee on its stop) left out";
+  return check;
+}
+
+// The same verdict with tighter integration: tolerances × tolerance_factor, max step × max_step_factor.
+CertificateCheck tolerances_check(Certificate& c, const KneedWalker& walker, const ExactAnalysis& nominal,
+                                  const CertifySettings& s) {
+  KneedWalker tight = walker;
+  tight.settings.absolute_tolerance *= s.tolerance_factor;
+  tight.settings.relative_tolerance *= s.tolerance_factor;
+  tight.settings.max_step *= s.max_step_factor;
+  const ExactAnalysis t = analyse_exact(tight, s.steps);
+  c.tight_period = t.walk.period;
+  c.tight_max_multiplier = max_multiplier(t.walk);
+  if (orbit_found(nominal.walk) && orbit_found(t.walk) && t.walk.orbit_period == nominal.walk.orbit_period)
+    c.tight_fixed_point_distance = analysis::distance_to_nearest(
+        t.walk.fixed_point->fixed_point, analysis::orbit_points(nominal.map, nominal.walk.fixed_point->fixed_point, nominal.walk.orbit_period));
+  CertificateCheck check = same_verdict("tolerances",
+                                        "at tolerances " + num(tight.settings.absolute_tolerance) + ", max step " +
+                                            num(tight.settings.max_step),
+                                        nominal.walk, t.walk);
+  check.detail += ", |x* - x*nominal| " + num(c.tight_fixed_point_distance);
+  return check;
+}
+
+std::vector<CertificateCheck> not_applicable_to_one_model() {
+  const std::string one = "the walker has one implementation (a mechanism: the exact model only), no ODE walker";
+  return {{"exact_period", false, one + " to compare"},
+          {"exact_multipliers", false, one + " to compare"},
+          {"exact_fixed_point", false, one + " to compare"},
+          {"dt", false, "the exact model has no time step (its events are located, its integrator's error controlled)"},
+          {"fd_step", false, "the exact model's Jacobian is exact (variational equations), no difference step"}};
 }
 
 }  // namespace
@@ -95,17 +197,8 @@ Certificate certify_walker(const Walker& walker, const CertifySettings& settings
   c.period = ode.period;
   c.transient_steps = ode.transient_steps;
   c.max_multiplier = max_multiplier(ode);
-  const analysis::PeriodicityVerdict verdict = analysis::judge(ode);
 
-  c.checks.push_back({"periodic", periodic, "ODE free walk of " + std::to_string(settings.steps) + " steps: " + walk_words(ode)});
-  std::string orbit = "Newton on P^" + std::to_string(ode.orbit_period) + ": ";
-  if (!ode.fixed_point) orbit += periodic ? "not run" : "not run (no period)";
-  else if (!ode.fixed_point->converged) orbit += "did not converge (" + ode.fixed_point->failure + ")";
-  else orbit += "converged, residual " + num(ode.fixed_point->residual);
-  c.checks.push_back({"orbit", periodic && orbit_found(ode), orbit});
-  std::string stable = orbit_found(ode) ? "max |λ| " + num(c.max_multiplier) : "no multipliers";
-  if (!ode.inconsistency.empty()) stable += " (inconsistent: " + ode.inconsistency + ")";
-  c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
+  add_walk_checks(c, "ODE", ode, settings.steps);
 
   const ExactWalk exact = exact_walk(walker, settings.steps);
   if (exact.analysis) {
@@ -144,6 +237,23 @@ Certificate certify_walker(const Walker& walker, const CertifySettings& settings
   c.fd_step_max_multiplier = max_multiplier(at_fd);
   c.checks.push_back(same_verdict("fd_step", "at fd-step " + num(coarse.finite_difference_step), ode, at_fd));
 
+  c.certified = std::all_of(c.checks.begin(), c.checks.end(), [](const auto& k) { return k.passed; });
+  return c;
+}
+
+Certificate certify_exact_walker(const KneedWalker& walker, const CertifySettings& settings) {
+  validate(settings);
+  Certificate c;
+  c.settings = settings;
+  c.exact_only = true;
+  const ExactAnalysis nominal = analyse_exact(walker, settings.steps);
+  c.exact_period = nominal.walk.period;
+  c.transient_steps = nominal.walk.transient_steps;
+  c.exact_max_multiplier = max_multiplier(nominal.walk);
+  add_walk_checks(c, "exact model", nominal.walk, settings.steps);
+  c.checks.push_back(jacobian_check(c, nominal, settings));
+  c.checks.push_back(tolerances_check(c, walker, nominal, settings));
+  c.not_applicable = not_applicable_to_one_model();
   c.certified = std::all_of(c.checks.begin(), c.checks.end(), [](const auto& k) { return k.passed; });
   return c;
 }

@@ -5,6 +5,12 @@
 // gait (same period, max |λ| and fixed point within tolerances), and the ODE verdict is the same at
 // half the time step and at ten times the difference step.  Each check is kept with its numbers, so
 // a walker that is not certified says which check failed and by how much.
+//
+// A walker with one implementation (a mechanism file: only the exact model simulates it) gets the
+// checks that apply to one model: periodic, orbit, stable, the exact Jacobian of the variational
+// equations against central differences, and the same verdict at tighter integration settings.
+// The two models' agreement and the ODE walker's dt and difference step do not apply; the
+// certificate lists them as such.
 
 #include <limits>
 #include <optional>
@@ -13,6 +19,7 @@
 
 #include "analysis/gait_analysis.hpp"
 #include "core/number_text.hpp"
+#include "evolve/kneed_walk.hpp"
 #include "model/walker.hpp"
 #include "sim/simulate.hpp"
 
@@ -33,10 +40,20 @@ struct CertifySettings {
   // difference step).
   double dt_factor = 0.5;
   double fd_step_factor = 10.0;
+  // A walker of the exact model only.  The verdict must survive integration tolerances × 0.01
+  // (1e-12 → 1e-14) with the maximum step halved.  Central differences of step 1e-5 agree with the
+  // exact Jacobian to their O(h²) truncation and the map's rounding / h (~1e-7, docs/kneed.md); a
+  // Jacobian missing a saltation term is off by O(1).
+  double tolerance_factor = 0.01;
+  double max_step_factor = 0.5;
+  double jacobian_step = 1e-5;        // [section units]
+  double jacobian_tolerance = 1e-5;   // max |J_fd − J| / max(1, max |J|)
 };
 
 struct CertificateCheck {
-  std::string name;  // periodic, orbit, stable, exact_period, exact_multipliers, exact_fixed_point, dt, fd_step
+  // periodic, orbit, stable, exact_period, exact_multipliers, exact_fixed_point, dt, fd_step; for a
+  // walker of the exact model only: periodic, orbit, stable, jacobian, tolerances
+  std::string name;
   bool passed = false;
   std::string detail;  // the numbers, in words
 };
@@ -57,6 +74,15 @@ struct Certificate {
   int dt_period = 0, fd_step_period = 0;
   double dt_max_multiplier = std::numeric_limits<double>::quiet_NaN();
   double fd_step_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  // A walker of the exact model only: the ODE figures above stay unknown, the exact ones are its
+  // walk's; the checks that do not apply, each with why (passed is false: not run).
+  bool exact_only = false;
+  std::vector<CertificateCheck> not_applicable;
+  double jacobian_difference = std::numeric_limits<double>::quiet_NaN();  // max |J_fd − J| / max(1, |J|)
+  double jacobian_norm = std::numeric_limits<double>::quiet_NaN();        // max |J|
+  int tight_period = 0;  // the walk at the tighter settings
+  double tight_max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  double tight_fixed_point_distance = std::numeric_limits<double>::quiet_NaN();
 
   // Inline, so the writers of src/io take the value without the library that computes it.
   const CertificateCheck* first_failure() const {  // null when certified
@@ -67,6 +93,9 @@ struct Certificate {
   // "certified: period 2, stable, max |λ| 0.17 (exact model 0.212)" or "not certified: exact_period: ..."
   std::string verdict_line() const {
     if (const CertificateCheck* f = first_failure()) return "not certified: " + f->name + ": " + f->detail;
+    if (exact_only)
+      return "certified: period " + std::to_string(exact_period) + ", stable, max |λ| " +
+             significant_text(exact_max_multiplier, 3) + " (exact model; the only one of this walker)";
     return "certified: period " + std::to_string(period) + ", stable, max |λ| " + significant_text(max_multiplier, 3) +
            " (exact model " + significant_text(exact_max_multiplier, 3) + ")";
   }
@@ -77,5 +106,10 @@ struct Certificate {
 // std::invalid_argument for settings out of range.
 Certificate certify_walker(const Walker& walker, const CertifySettings& settings = {},
                            const analysis::GaitAnalysis* nominal = nullptr);
+
+// A walker only the exact model simulates (a mechanism file), from its own start: its free walk
+// of settings.steps strides (the analyser's default settings, the exact Jacobian).  settings.sim,
+// dt_factor, fd_step_factor and the two models' tolerances do not apply.
+Certificate certify_exact_walker(const KneedWalker& walker, const CertifySettings& settings = {});
 
 }  // namespace pdw::evolve

@@ -26,9 +26,50 @@ nlohmann::json certificate_summary_json(const evolve::Certificate& c) {
           {"exact_max_multiplier", json_number(c.exact_max_multiplier)}};
 }
 
+namespace {
+
+nlohmann::json checks_json(const std::vector<evolve::CertificateCheck>& checks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& k : checks) out.push_back({{"name", k.name}, {"passed", k.passed}, {"detail", k.detail}});
+  return out;
+}
+
+// A walker of the exact model only: its walk, the Jacobian check, the tighter settings' walk, and
+// the checks that do not apply with why.
+nlohmann::json exact_only_json(const evolve::Certificate& c) {
+  nlohmann::json not_applicable = nlohmann::json::array();
+  for (const auto& k : c.not_applicable) not_applicable.push_back({{"name", k.name}, {"why", k.detail}});
+  const evolve::CertifySettings& s = c.settings;
+  return {{"certified", c.certified},
+          {"failed_check", failed_check(c)},
+          {"verdict", c.verdict_line()},
+          {"models", {"exact"}},
+          {"checks", checks_json(c.checks)},
+          {"not_applicable", not_applicable},
+          {"exact",
+           {{"period", period(c.exact_period)},
+            {"transient_steps", c.transient_steps >= 0 ? nlohmann::json(c.transient_steps) : nlohmann::json(nullptr)},
+            {"max_multiplier", json_number(c.exact_max_multiplier)}}},
+          {"jacobian", {{"step", s.jacobian_step}, {"max_abs", json_number(c.jacobian_norm)}, {"difference", json_number(c.jacobian_difference)}}},
+          {"tolerances",
+           {{"factor", s.tolerance_factor},
+            {"max_step_factor", s.max_step_factor},
+            {"period", period(c.tight_period)},
+            {"max_multiplier", json_number(c.tight_max_multiplier)},
+            {"fixed_point_distance", json_number(c.tight_fixed_point_distance)}}},
+          {"settings",
+           {{"steps", s.steps},
+            {"jacobian_step", s.jacobian_step},
+            {"jacobian_tolerance", s.jacobian_tolerance},
+            {"tolerance_factor", s.tolerance_factor},
+            {"max_step_factor", s.max_step_factor}}}};
+}
+
+}  // namespace
+
 nlohmann::json certificate_json(const evolve::Certificate& c) {
-  nlohmann::json checks = nlohmann::json::array();
-  for (const auto& k : c.checks) checks.push_back({{"name", k.name}, {"passed", k.passed}, {"detail", k.detail}});
+  if (c.exact_only) return exact_only_json(c);
+  const nlohmann::json checks = checks_json(c.checks);
   const evolve::CertifySettings& s = c.settings;
   return {{"certified", c.certified},
           {"failed_check", failed_check(c)},

@@ -8,7 +8,11 @@
 //     "dt": { "dt": 0.0005, "period": 2, "max_multiplier": 0.166 },
 //     "fd_step": { "factor": 10, "period": 2, "max_multiplier": 0.17 },
 //     "settings": { "steps": 150, "multiplier_tolerance": 0.15, ... } }
-// Unknown numbers are null (io/json_numbers.hpp); no period is null.
+// Unknown numbers are null (io/json_numbers.hpp); no period is null.  A walker of the exact model
+// only (a mechanism file) has "models": ["exact"], its checks (periodic, orbit, stable, jacobian,
+// tolerances), "not_applicable": [ { "name": "exact_period", "why": "..." }, ... ], and "exact",
+// "jacobian" (step, max_abs, difference), "tolerances" (factor, max_step_factor, period,
+// max_multiplier, fixed_point_distance) and "settings" in place of "ode", "dt" and "fd_step".
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -41,13 +41,21 @@ TEST(CmdCertify, ModelsFartherApartThanTheUsersTolerancesAreNotCertified) {
   EXPECT_NE(r.output.find("not certified: exact_multipliers"), std::string::npos) << r.output;
 }
 
+// A mechanism file (the exact model only): the checks that apply pass, those that do not say so.
+TEST(CmdCertify, AMechanismFileIsCertifiedSayingWhichChecksDoNotApply) {
+  const auto r = pdw_test::pdw("certify " + walkers + "compass-gait.json", 60);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("pass  jacobian"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pass  tolerances: at tolerances 1e-14, max step 0.025"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("n/a   exact_period"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("n/a   dt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("compass-gait.json: certified: period 1"), std::string::npos) << r.output;
+}
+
 TEST(CmdCertify, BadInputExitsTwoNamingIt) {
   auto r = pdw_test::pdw("certify /nonexistent/walker.json", 60);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/walker.json"), std::string::npos) << r.output;
-  r = pdw_test::pdw("certify " + walkers + "compass-gait.json", 60);  // a mechanism file: no genes for ODE
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("compass-gait.json"), std::string::npos) << r.output;
   r = pdw_test::pdw("certify " + walkers + "slope0.05-push.json --steps 3", 60);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--steps"), std::string::npos) << r.output;

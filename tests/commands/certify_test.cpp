@@ -33,10 +33,46 @@ TEST(CertifyCommand, TheCertificateIsWrittenAsReturned) {
   EXPECT_EQ(j.at("checks").size(), c.certificate.checks.size());
 }
 
-TEST(CertifyCommand, AMechanismFileHasNoGenesToCertify) {
+// A mechanism file has one implementation, the exact model: it is certified by the checks that
+// apply to one model, and the certificate lists those that do not.
+TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
+  const pdw_test::TestFolder dir("pdw-commands-certify-mechanism");
+  CertifyRequest r;
+  r.walker.file = pdw_test::walkers + "hsu-chen-kneed.json";
+  r.out = dir.path();
+  const auto c = certify(r).certificate;
+  EXPECT_TRUE(c.certified) << c.verdict_line();
+  EXPECT_TRUE(c.exact_only);
+  std::vector<std::string> run, not_applicable;
+  for (const auto& k : c.checks) run.push_back(k.name);
+  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
+  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
+  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_NEAR(c.exact_max_multiplier, 0.741, 1e-3);  // docs/kneed.md
+  EXPECT_LT(c.jacobian_difference, c.settings.jacobian_tolerance);
+  EXPECT_EQ(c.tight_period, 1);
+  EXPECT_LT(c.tight_fixed_point_distance, 1e-10);
+  const auto j = nlohmann::json::parse(pdw_test::file_text(dir / "certificate.json"));
+  EXPECT_EQ(j.at("models"), nlohmann::json::array({"exact"}));
+  EXPECT_EQ(j.at("not_applicable").size(), 5u);
+  EXPECT_EQ(j.at("not_applicable")[3].at("name"), "dt");
+  EXPECT_FALSE(j.contains("ode"));
+  EXPECT_EQ(j.at("exact").at("period"), 1);
+}
+
+// The Jacobian check can fail: asked for more agreement than central differences can give (their
+// O(h²) truncation is ~1e-7 here), the compass gait is not certified, and says why.
+TEST(CertifyCommand, TheJacobianCheckFailsBelowWhatDifferencesCanResolve) {
   CertifyRequest r;
   r.walker.file = pdw_test::walkers + "compass-gait.json";
-  EXPECT_THROW(certify(r), pdw::io::WalkerFileError);
+  EXPECT_TRUE(certify(r).certificate.certified);
+  r.settings.jacobian_tolerance = 1e-12;
+  const auto c = certify(r).certificate;
+  EXPECT_FALSE(c.certified);
+  ASSERT_NE(c.first_failure(), nullptr);
+  EXPECT_EQ(c.first_failure()->name, "jacobian");
+  EXPECT_NE(c.verdict_line().find("max |J_fd - J|"), std::string::npos) << c.verdict_line();
 }
 
 }  // namespace

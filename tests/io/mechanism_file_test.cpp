@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 namespace pdw::io {
 namespace {
 
@@ -67,10 +70,30 @@ TEST(MechanismFile, AGeneFileIsTheOdeWalkersBodies) {
   EXPECT_DOUBLE_EQ(f.mechanism.slope, 0.05);
 }
 
+// Hsu Chen's walker: the bilateral latch reads, and writes back as it was read.
+TEST(MechanismFile, TheBilateralLatchReadsAndRoundTrips) {
+  const KneedWalkerFile f = load_kneed_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/hsu-chen-kneed.json");
+  EXPECT_TRUE(f.mechanism.stance_knee_latch);
+  EXPECT_TRUE(f.mechanism.latch_holds_heel_strike);
+  EXPECT_FALSE(f.mechanism.knees_locked);
+  EXPECT_TRUE(f.start.state.latched[0]);  // the stance knee starts latched
+  EXPECT_EQ(mechanism_to_json(f.mechanism)["knees"], "bilateral_latch");
+  std::ifstream in(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/hsu-chen-kneed.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("bilateral_latch"), 15, "stance_latch");
+  const KneedWalkerFile stops = parse_kneed_walker(text, "w.json");
+  EXPECT_TRUE(stops.mechanism.stance_knee_latch);
+  EXPECT_FALSE(stops.mechanism.latch_holds_heel_strike);
+  EXPECT_EQ(mechanism_to_json(stops.mechanism)["knees"], "stance_latch");
+}
+
 TEST(MechanismFile, BadInputIsNamed) {
   expect_error(compass("\"hip_mass\": 10.0", "\"hip_mass\": 10.0, \"torso\": 1"), "unknown key 'mechanism.torso'");
   expect_error(compass("\"hip_mass\": 10.0, ", ""), "missing key 'mechanism.hip_mass'");
-  expect_error(compass("\"knees\": \"locked\"", "\"knees\": \"stiff\""), "'mechanism.knees' is \"stiff\", expected \"free\"");
+  expect_error(compass("\"knees\": \"locked\"", "\"knees\": \"stiff\""),
+               "'mechanism.knees' is \"stiff\", expected \"free\", \"locked\", \"stance_latch\" or \"bilateral_latch\"");
+  expect_error(compass("\"knees\": \"locked\"", "\"knees\": \"latch\""), "'mechanism.knees' is \"latch\", expected");
+  expect_error(compass("\"knees\": \"locked\"", "\"knees\": true"), "'mechanism.knees' is true, expected");
   expect_error(compass("\"mass\": 5.0", "\"mass\": \"5\""), "'mechanism.thigh.mass' is \"5\", expected a number");
   expect_error(compass("\"mass\": 5.0", "\"mass\": -5.0"), "thigh.mass = -5, expected a mass >= 0");
   expect_error(compass("\"knees\": \"locked\"", "\"knees\": \"free\""), "shank inertia about the knee");
