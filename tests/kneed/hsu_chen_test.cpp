@@ -148,11 +148,11 @@ TEST(HsuChen, TheSweepsFoldAndFlipAreTheReferences) {
   hsu_chen::Parameters fold;
   fold.slope = 0.04321782782205459;
   const Eigen::Vector3d at_fold(0.2261843584886217, -1.143052205053772, -0.3495262673029963);
-  EXPECT_LT((reduced_stride(fold, at_fold) - at_fold).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((reduced_stride(fold, at_fold) - at_fold).cwiseAbs().maxCoeff(), 1e-11);  // measured 1.3e-13
   const Eigen::Vector3cd fold_multipliers = Eigen::EigenSolver<Eigen::Matrix3d>(reference_jacobian(fold, at_fold)).eigenvalues();
   double to_one = 1.0;
   for (int i = 0; i < 3; ++i) to_one = std::min(to_one, std::abs(fold_multipliers(i) - 1.0));
-  EXPECT_LT(to_one, 1e-4);
+  EXPECT_LT(to_one, 1e-7);  // measured 1.0e-8
 
   hsu_chen::Parameters flip;
   flip.slope = 0.1100471398723947;
@@ -160,7 +160,7 @@ TEST(HsuChen, TheSweepsFoldAndFlipAreTheReferences) {
   const Eigen::Vector3cd flip_multipliers = Eigen::EigenSolver<Eigen::Matrix3d>(reference_jacobian(flip, at_flip)).eigenvalues();
   double to_minus_one = 1.0;
   for (int i = 0; i < 3; ++i) to_minus_one = std::min(to_minus_one, std::abs(flip_multipliers(i) + 1.0));
-  EXPECT_LT(to_minus_one, 1e-6);
+  EXPECT_LT(to_minus_one, 1e-8);  // measured 1.6e-9
 }
 
 // With the bilateral latch the walker walks on its gait: 60 steps, period 1, stable.  With the
