@@ -127,174 +127,221 @@ class StrideRunner {
         recorder_(std::is_same_v<T, double> ? recorder : nullptr),
         fall_height_(settings.fall_fraction * (model.mechanism.leg_length() + model.mechanism.foot.radius)) {}
 
+  // The stride as a hybrid system: the flow (a 7(8) step under error control), the guards (the
+  // watches' crossings within the step, the earliest first) and the resets (what each event does).
   StrideResult<T> run(const HybridState<T>& start) {
+    if (auto stop = begin(start)) return *stop;
+    while (true) {
+      if (t_ > settings_.max_stride_time)
+        return finish(StrideEnd::timed_out, "no heel strike within " + std::to_string(settings_.max_stride_time) +
+                                                " time units" + at(start_time_ + t_));
+      Trial trial;
+      if (auto stop = flow_step(trial)) return *stop;
+      if (!trial.accepted) continue;
+      const Crossing crossing = first_crossing(trial);
+      if (auto stop = crossing.watch < 0 ? accept(trial) : reach_event(crossing)) return *stop;
+    }
+  }
+
+ private:
+  // A step of the flow from x_ over h_: its end, the error estimate's norm, the support there.
+  struct Trial {
+    bool accepted = false;
+    Vec8<T> next;
+    Vec8<double> xv, nv;  // values at the step's start and end
+    double err = 0.0;
+    Support<double> after;
+  };
+  struct Crossing {
+    int watch = -1;    // none
+    double tau = 0.0;  // into the step
+    Vec8<double> xv;   // the step's start
+  };
+
+  std::optional<StrideResult<T>> begin(const HybridState<T>& start) {
     r_.state = start;
     r_.period = T(0.0);
     start_time_ = start.time;
+    start_contact_y_ = start.contact_y;
     r_.energy_start = energy(value_state(start));
     y_ref_ = start.contact_y + model_.mechanism.foot.radius * (value(start.q[0]) - value(start.q[1]));
     PhaseStart phase = phase_start(model_, value_state(r_.state));
     if (!phase.ok) return finish(phase.end, phase.failure + at(start.time));
     apply_phase(phase);
-    bool airborne = false;  // the swing foot has been above the ground
-    double h = settings_.max_step / 4;
-    Vec8<T> x = pack(r_.state.q, r_.state.rate);
-    double t = 0.0;  // since the stride's start
-    Support<double> now = support_dynamics(model_, support_state(values(x)), held_, foot_);
-    if (!now.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(start.time));
-    start_gap_ = now.swing_gap;
+    h_ = settings_.max_step / 4;
+    x_ = pack(r_.state.q, r_.state.rate);
+    now_ = support_dynamics(model_, support_state(values(x_)), held_, foot_);
+    if (!now_.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(start.time));
+    start_gap_ = now_.swing_gap;
     start_knee_ = {value(r_.state.q[knee_a]), value(r_.state.q[knee_b])};
-    Stepper<T> stepper;
-    Vec8<T> dxdt;            // the flow at x, reused by the retries of a rejected step
-    bool have_rate = false;
-    while (true) {
-      if (t > settings_.max_stride_time)
-        return finish(StrideEnd::timed_out, "no heel strike within " + std::to_string(settings_.max_stride_time) +
-                                                " time units" + at(start.time + t));
-      h = std::min(h, settings_.max_step);
-      const Flow<T> flow{&model_, held_, foot_};
-      Vec8<T> next, error;
-      if (!have_rate) {
-        flow(x, dxdt, 0.0);
-        have_rate = true;
-      }
-      stepper.do_step(flow, x, dxdt, t, next, h, error);
-      const Vec8<double> xv = values(x), nv = values(next);
-      double err = 0.0;
-      bool finite = true;
-      for (int i = 0; i < 8; ++i) {
-        finite = finite && std::isfinite(nv[i]);
-        const double scale = settings_.absolute_tolerance +
-                             settings_.relative_tolerance * std::max(std::abs(xv[i]), std::abs(nv[i]));
-        err = std::max(err, std::abs(value(error[i])) / scale);
-      }
-      if (!finite || !std::isfinite(err)) {
-        if (h < 1e-12) return finish(StrideEnd::blew_up, "the state became non-finite" + at(start.time + t));
-        h /= 8;
-        continue;
-      }
-      if (err > 1.0) {
-        h *= std::max(0.2, 0.9 * std::pow(err, -1.0 / 8.0));
-        if (h < 1e-14) return finish(StrideEnd::blew_up, "step size underflow" + at(start.time + t));
-        continue;
-      }
-      const Support<double> after = support_dynamics(model_, support_state(nv), held_, foot_);
-      if (!after.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(start.time + t + h));
-      // Crossings in this step, the earliest first; a scuff the settings ignore is passed over.
-      std::vector<std::pair<double, int>> crossings;
-      for (int w = 0; w < watch_count; ++w) {
-        if (!watched(w)) continue;
-        const double g0 = watch_value(w, now, support_state(xv), fall_height_, slip_sign_);
-        const double g1 = watch_value(w, after, support_state(nv), fall_height_, slip_sign_);
-        if (!(g1 <= 0.0)) continue;
-        if (g0 > 0.0) {
-          crossings.push_back({locate(w, xv, 0.0, h, g0, g1), w});
-        } else if (g0 == 0.0 && watch_rate(w, xv) > 0.0) {
-          // It starts on its boundary moving away (a knee or foot an impact just set moving) and is
-          // back within the step: the return is the event.
-          if (const auto root = locate_return(w, xv, h, g1)) crossings.push_back({*root, w});
-        }
-      }
-      std::sort(crossings.begin(), crossings.end());
-      int first = -1;
-      double tau = h;
-      for (const auto& [root, w] : crossings) {
-        if (w == swing_gap && settings_.ignore_mid_stance_scuff) {
-          const Support<double> s = support_dynamics(model_, support_state(single_step(xv, root)), held_, foot_);
-          if (s.swing_ahead < settings_.min_step_fraction * model_.mechanism.leg_length()) continue;
-        }
-        first = w;
-        tau = root;
-        break;
-      }
-      if (first < 0) {
-        if (recorder_) recorder_->step(as_state(xv, t), h, held_);
-        ++r_.steps;
-        x = next;
-        have_rate = false;
-        t += h;
-        r_.period += T(h);
-        now = after;
-        if (after.swing_gap > 0.0) airborne = true;
-        if (auto bad = missed(nv, after, airborne)) return *bad;
-        h *= std::min(5.0, 0.9 * std::pow(std::max(err, 1e-30), -1.0 / 8.0));
-        continue;
-      }
-      // The event: the state at it, with the event time's derivative from the implicit-function
-      // theorem (for T = Dual), then what the event does.
-      if (recorder_ && tau > 0.0) recorder_->step(as_state(xv, t), tau, held_);
-      ++r_.steps;
-      Vec8<T> at_event;
-      {
-        Vec8<T> dx;
-        flow(x, dx, 0.0);
-        Stepper<T> single;
-        single.do_step(flow, x, dx, t, at_event, tau);
-      }
-      T dtau = correct_event_time(first, at_event);
-      t += tau;
-      r_.period += T(tau) + dtau;
-      set_state(at_event, start.time + value(r_.period));
-      const double event_time = r_.state.time;
-      switch (first) {
-        case swing_gap: {
-          const Support<double> s = support_dynamics(model_, SupportState<double>{value_state(r_.state).q, value_state(r_.state).rate}, held_, foot_);
-          if (s.swing_ahead < settings_.min_step_fraction * model_.mechanism.leg_length()) {
-            event(EventKind::scuff, 1, swing_contact_y(), 0.0);
-            return finish(StrideEnd::scuff, "the swing foot touched the ground " + std::to_string(s.swing_ahead) +
-                                                " ahead of the stance foot (a heel strike needs " +
-                                                std::to_string(settings_.min_step_fraction) + " leg lengths)" +
-                                                at(event_time));
-          }
-          return heel_strike(start);
-        }
-        case knee_a_angle:
-        case knee_b_angle: {
-          const int k = first == knee_a_angle ? 0 : 1;
-          if (auto bad = knee_strike(k)) return *bad;
-          break;
-        }
-        case knee_a_force:
-        case knee_b_force: {
-          const int k = first == knee_a_force ? 0 : 1;
-          event(EventKind::knee_release, k, hip_y(), 0.0);
-          unilateral_[k] = false;
-          held_[k] = false;
-          break;
-        }
-        case swing_normal: {
-          if (auto bad = unload()) return *bad;
-          break;
-        }
-        case swing_friction:
-          // The friction holding the sliding foot up has fallen to zero: it leaves the ground.
-          event(EventKind::toe_off, 1, swing_contact_y(), 0.0);
-          foot_ = SwingFoot::air;
-          r_.state.swing_foot = foot_;
-          break;
-        case swing_slip:
-          return finish(StrideEnd::no_active_set, "the unloading back foot stopped sliding before it left the ground" +
-                                                      at(event_time));
-        case normal_force:
-          event(EventKind::lift_off, 0, r_.state.contact_y, 0.0);
-          return finish(StrideEnd::lift_off, "the stance foot's normal force reached zero" + at(event_time));
-        case hip_height:
-          event(EventKind::fall, 0, hip_y(), 0.0);
-          return finish(StrideEnd::fell, "the hip fell below " + std::to_string(settings_.fall_fraction) +
-                                             " of the standing hip height" + at(event_time));
-      }
-      if (r_.impacts > settings_.max_impacts)
-        return finish(StrideEnd::too_many_impacts, "more than " + std::to_string(settings_.max_impacts) +
-                                                       " impacts in one stride" + at(event_time));
-      x = pack(r_.state.q, r_.state.rate);
-      have_rate = false;
-      now = support_dynamics(model_, support_state(values(x)), held_, foot_);
-      if (!now.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(event_time));
-      h = std::max(h, 1e-6);
-    }
+    return std::nullopt;
   }
 
- private:
+  // The largest component of the error estimate in units of its tolerance; `finite`: the step's end is.
+  double error_norm(const Trial& s, const Vec8<T>& error, bool& finite) const {
+    double err = 0.0;
+    finite = true;
+    for (int i = 0; i < 8; ++i) {
+      finite = finite && std::isfinite(s.nv[i]);
+      const double scale = settings_.absolute_tolerance +
+                           settings_.relative_tolerance * std::max(std::abs(s.xv[i]), std::abs(s.nv[i]));
+      err = std::max(err, std::abs(value(error[i])) / scale);
+    }
+    return err;
+  }
+
+  // The flow: one trial step; a rejected one shrinks h_ (trial.accepted stays false).
+  std::optional<StrideResult<T>> flow_step(Trial& s) {
+    h_ = std::min(h_, settings_.max_step);
+    const Flow<T> flow{&model_, held_, foot_};
+    Vec8<T> error;
+    if (!have_rate_) {
+      flow(x_, dxdt_, 0.0);
+      have_rate_ = true;
+    }
+    stepper_.do_step(flow, x_, dxdt_, t_, s.next, h_, error);
+    s.xv = values(x_);
+    s.nv = values(s.next);
+    bool finite = true;
+    s.err = error_norm(s, error, finite);
+    if (!finite || !std::isfinite(s.err)) {
+      if (h_ < 1e-12) return finish(StrideEnd::blew_up, "the state became non-finite" + at(start_time_ + t_));
+      h_ /= 8;
+      return std::nullopt;
+    }
+    if (s.err > 1.0) {
+      h_ *= std::max(0.2, 0.9 * std::pow(s.err, -1.0 / 8.0));
+      if (h_ < 1e-14) return finish(StrideEnd::blew_up, "step size underflow" + at(start_time_ + t_));
+      return std::nullopt;
+    }
+    s.after = support_dynamics(model_, support_state(s.nv), held_, foot_);
+    if (!s.after.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(start_time_ + t_ + h_));
+    s.accepted = true;
+    return std::nullopt;
+  }
+
+  // The guards: every watch's crossing in the accepted step, the earliest first; a scuff the
+  // settings ignore is passed over.
+  Crossing first_crossing(const Trial& s) const {
+    std::vector<std::pair<double, int>> crossings;
+    for (int w = 0; w < watch_count; ++w) {
+      if (!watched(w)) continue;
+      const double g0 = watch_value(w, now_, support_state(s.xv), fall_height_, slip_sign_);
+      const double g1 = watch_value(w, s.after, support_state(s.nv), fall_height_, slip_sign_);
+      if (!(g1 <= 0.0)) continue;
+      if (g0 > 0.0) {
+        crossings.push_back({locate(w, s.xv, 0.0, h_, g0, g1), w});
+      } else if (g0 == 0.0 && watch_rate(w, s.xv) > 0.0) {
+        // It starts on its boundary moving away (a knee or foot an impact just set moving) and is
+        // back within the step: the return is the event.
+        if (const auto root = locate_return(w, s.xv, h_, g1)) crossings.push_back({*root, w});
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (const auto& [root, w] : crossings) {
+      if (w == swing_gap && settings_.ignore_mid_stance_scuff) {
+        const Support<double> g = support_dynamics(model_, support_state(single_step(s.xv, root)), held_, foot_);
+        if (g.swing_ahead < settings_.min_step_fraction * model_.mechanism.leg_length()) continue;
+      }
+      return {w, root, s.xv};
+    }
+    return {-1, h_, s.xv};
+  }
+
+  // No event in the step: take it, and grow the next one.
+  std::optional<StrideResult<T>> accept(const Trial& s) {
+    if (recorder_) recorder_->step(as_state(s.xv, t_), h_, held_);
+    ++r_.steps;
+    x_ = s.next;
+    have_rate_ = false;
+    t_ += h_;
+    r_.period += T(h_);
+    now_ = s.after;
+    if (s.after.swing_gap > 0.0) airborne_ = true;
+    if (auto bad = missed(s.nv, s.after, airborne_)) return *bad;
+    h_ *= std::min(5.0, 0.9 * std::pow(std::max(s.err, 1e-30), -1.0 / 8.0));
+    return std::nullopt;
+  }
+
+  // The event: the state at it, with the event time's derivative from the implicit-function
+  // theorem (for T = Dual), then its reset, then the flow resumes from the new state.
+  std::optional<StrideResult<T>> reach_event(const Crossing& c) {
+    if (recorder_ && c.tau > 0.0) recorder_->step(as_state(c.xv, t_), c.tau, held_);
+    ++r_.steps;
+    Vec8<T> at_event;
+    {
+      const Flow<T> flow{&model_, held_, foot_};
+      Vec8<T> dx;
+      flow(x_, dx, 0.0);
+      Stepper<T> single;
+      single.do_step(flow, x_, dx, t_, at_event, c.tau);
+    }
+    T dtau = correct_event_time(c.watch, at_event);
+    t_ += c.tau;
+    r_.period += T(c.tau) + dtau;
+    set_state(at_event, start_time_ + value(r_.period));
+    const double event_time = r_.state.time;
+    if (auto end = reset(c.watch)) return end;
+    if (r_.impacts > settings_.max_impacts)
+      return finish(StrideEnd::too_many_impacts, "more than " + std::to_string(settings_.max_impacts) +
+                                                     " impacts in one stride" + at(event_time));
+    x_ = pack(r_.state.q, r_.state.rate);
+    have_rate_ = false;
+    now_ = support_dynamics(model_, support_state(values(x_)), held_, foot_);
+    if (!now_.ok) return finish(StrideEnd::blew_up, "singular mass matrix" + at(event_time));
+    h_ = std::max(h_, 1e-6);
+    return std::nullopt;
+  }
+
+  // The resets: what the event that watch `first` saw does; a result when it ends the stride.
+  std::optional<StrideResult<T>> reset(int first) {
+    const double event_time = r_.state.time;
+    switch (first) {
+      case swing_gap: return foot_lands(event_time);
+      case knee_a_angle:
+      case knee_b_angle: return knee_strike(first == knee_a_angle ? 0 : 1);
+      case knee_a_force:
+      case knee_b_force: {
+        const int k = first == knee_a_force ? 0 : 1;
+        event(EventKind::knee_release, k, hip_y(), 0.0);
+        unilateral_[k] = false;
+        held_[k] = false;
+        return std::nullopt;
+      }
+      case swing_normal: return unload();
+      case swing_friction:
+        // The friction holding the sliding foot up has fallen to zero: it leaves the ground.
+        event(EventKind::toe_off, 1, swing_contact_y(), 0.0);
+        foot_ = SwingFoot::air;
+        r_.state.swing_foot = foot_;
+        return std::nullopt;
+      case swing_slip:
+        return finish(StrideEnd::no_active_set, "the unloading back foot stopped sliding before it left the ground" +
+                                                    at(event_time));
+      case normal_force:
+        event(EventKind::lift_off, 0, r_.state.contact_y, 0.0);
+        return finish(StrideEnd::lift_off, "the stance foot's normal force reached zero" + at(event_time));
+      case hip_height:
+        event(EventKind::fall, 0, hip_y(), 0.0);
+        return finish(StrideEnd::fell, "the hip fell below " + std::to_string(settings_.fall_fraction) +
+                                           " of the standing hip height" + at(event_time));
+    }
+    return std::nullopt;
+  }
+
+  // The swing foot reached the ground: a heel strike far enough ahead, else a scuff.
+  StrideResult<T> foot_lands(double event_time) {
+    const HybridState<double> v = value_state(r_.state);
+    const Support<double> s = support_dynamics(model_, SupportState<double>{v.q, v.rate}, held_, foot_);
+    if (s.swing_ahead < settings_.min_step_fraction * model_.mechanism.leg_length()) {
+      event(EventKind::scuff, 1, swing_contact_y(), 0.0);
+      return finish(StrideEnd::scuff, "the swing foot touched the ground " + std::to_string(s.swing_ahead) +
+                                          " ahead of the stance foot (a heel strike needs " +
+                                          std::to_string(settings_.min_step_fraction) + " leg lengths)" + at(event_time));
+    }
+    return heel_strike();
+  }
+
   const Model& model_;
   const Settings& settings_;
   Recorder* recorder_;
@@ -302,6 +349,17 @@ class StrideRunner {
   StrideResult<T> r_;
   double y_ref_ = 0.0;     // leg A's foot centre is at y_ref − R·α_shankA throughout the stride
   double start_time_ = 0.0;
+  double start_contact_y_ = 0.0;  // the stance foot's contact at the stride's start
+  // The flow's state: x_ at t_ (since the stride's start), the next step's length, the support at
+  // x_, the flow there (reused by the retries of a rejected step) and whether it is current.
+  Vec8<T> x_{};
+  double t_ = 0.0;
+  double h_ = 0.0;
+  Support<double> now_;
+  Vec8<T> dxdt_{};
+  bool have_rate_ = false;
+  bool airborne_ = false;  // the swing foot has been above the ground
+  Stepper<T> stepper_;
   double start_gap_ = 0.0;  // the swing foot's height at the stride's start
   std::array<double, 2> start_knee_{0.0, 0.0};  // the knees' flexion at the stride's start
   std::array<bool, 2> held_{false, false};        // knee coordinate frozen at κ = 0
@@ -601,7 +659,7 @@ class StrideRunner {
     return std::nullopt;
   }
 
-  StrideResult<T> heel_strike(const HybridState<T>& start) {
+  StrideResult<T> heel_strike() {
     ++r_.impacts;
     const double landing_y = swing_contact_y();
     ImpactCandidates c;
@@ -636,7 +694,7 @@ class StrideRunner {
     next.latched = {r_.state.latched[1], false};
     next.contact_y = landing_y;
     r_.state = next;
-    r_.step_length = landing_y - start.contact_y;
+    r_.step_length = landing_y - start_contact_y_;
     return finish(StrideEnd::heel_strike, "");
   }
 };
@@ -657,74 +715,80 @@ HybridState<double> advance(const Model& model, const HybridState<double>& start
   return out;
 }
 
+namespace {
+
+// The force-level complementarity problem's candidates: knees that may hold or bend, and leg B's
+// foot that may stay loaded or lift, with the tolerances of its conditions.
+struct PhaseCandidates {
+  double L, force_tolerance, acceleration_tolerance, rate_tolerance;
+  std::array<bool, 2> fixed{false, false}, knee{false, false};
+  bool foot = false;
+};
+
+PhaseStart failed(StrideEnd end, std::string why) {
+  PhaseStart out;
+  out.end = end;
+  out.failure = std::move(why);
+  return out;
+}
+
+// Whether an assignment's motion satisfies every candidate's condition: a held stop pushes, a
+// released knee bends; a loaded foot is pushed up, a lifted one rises.
+bool consistent(const PhaseCandidates& c, const Support<double>& d, const std::array<bool, 2>& held, bool down) {
+  bool ok = true;
+  for (int k = 0; k < 2; ++k) {
+    if (!c.knee[k]) continue;
+    ok = ok && (held[k] ? d.knee_force[k] >= -c.force_tolerance : d.acceleration[1 + 2 * k] >= -c.acceleration_tolerance);
+  }
+  if (c.foot)
+    ok = ok && (down ? d.swing_normal_force >= -c.force_tolerance / c.L : d.swing_gap_acceleration >= -c.acceleration_tolerance * c.L);
+  return ok;
+}
+
+}  // namespace
+
 PhaseStart phase_start(const Model& model, const HybridState<double>& x) {
   const Mechanism& m = model.mechanism;
   const double L = m.leg_length();
-  const double force_tolerance = 1e-12 * m.total_mass() * m.gravity * L;
-  const double acceleration_tolerance = 1e-12 * m.gravity / L;
-  const double rate_tolerance = 1e-12 * std::sqrt(m.gravity / L);
-  PhaseStart out;
-  std::array<bool, 2> fixed{false, false}, candidate{false, false};
+  PhaseCandidates c{L, 1e-12 * m.total_mass() * m.gravity * L, 1e-12 * m.gravity / L, 1e-12 * std::sqrt(m.gravity / L)};
   for (int k = 0; k < 2; ++k) {
-    fixed[k] = m.knees_locked || x.latched[k];
-    candidate[k] = !fixed[k] && x.q[1 + 2 * k] == 0.0 && std::abs(x.rate[1 + 2 * k]) <= rate_tolerance;
+    c.fixed[k] = m.knees_locked || x.latched[k];
+    c.knee[k] = !c.fixed[k] && x.q[1 + 2 * k] == 0.0 && std::abs(x.rate[1 + 2 * k]) <= c.rate_tolerance;
   }
   // Leg B's foot down and at rest on the ground may stay loaded; moving up, it leaves.
-  bool foot_candidate = false;
   if (x.swing_foot == SwingFoot::rolling) {
     const Vec2 v = support_point_velocity(model, {x.q, x.rate}, Point::foot_b);
-    if (v.z < -rate_tolerance * L) {
-      out.end = StrideEnd::no_active_set;
-      out.failure = "leg B's foot moves into the ground";
-      return out;
-    }
-    foot_candidate = v.z <= rate_tolerance * L;
+    if (v.z < -c.rate_tolerance * L) return failed(StrideEnd::no_active_set, "leg B's foot moves into the ground");
+    c.foot = v.z <= c.rate_tolerance * L;
   }
   // Assignments, most engaged first: bit 0/1 releases knee A/B, bit 2 lifts the foot.
   for (int released = 0; released < 8; ++released) {
     const bool lift = released & 4;
-    if (lift && !foot_candidate) continue;
-    std::array<bool, 2> held = fixed;
+    if (lift && !c.foot) continue;
+    std::array<bool, 2> held = c.fixed;
     bool skip = false;
     for (int k = 0; k < 2; ++k) {
       const bool release = released & (1 << k);
-      if (release && !candidate[k]) skip = true;
-      if (candidate[k] && !release) held[k] = true;
+      if (release && !c.knee[k]) skip = true;
+      if (c.knee[k] && !release) held[k] = true;
     }
     if (skip) continue;
-    const bool down = foot_candidate && !lift;
+    const bool down = c.foot && !lift;
     SupportState<double> s{x.q, x.rate};
     for (int k = 0; k < 2; ++k)
       if (held[k]) s.rate[1 + 2 * k] = 0.0;
     const Support<double> d = support_dynamics(model, s, held, down ? SwingFoot::rolling : SwingFoot::air);
-    if (!d.ok) {
-      out.end = StrideEnd::blew_up;
-      out.failure = "singular equations of motion";
-      return out;
-    }
-    bool consistent = true;
-    for (int k = 0; k < 2; ++k) {
-      if (!candidate[k]) continue;
-      consistent = consistent && (held[k] ? d.knee_force[k] >= -force_tolerance
-                                          : d.acceleration[1 + 2 * k] >= -acceleration_tolerance);
-    }
-    if (foot_candidate)
-      consistent = consistent && (down ? d.swing_normal_force >= -force_tolerance / L
-                                       : d.swing_gap_acceleration >= -acceleration_tolerance * L);
-    if (!consistent) continue;
-    if (!(d.normal_force > 0.0)) {
-      out.end = StrideEnd::lift_off;
-      out.failure = "the stance foot's normal force is not compressive (" + std::to_string(d.normal_force) + ")";
-      return out;
-    }
+    if (!d.ok) return failed(StrideEnd::blew_up, "singular equations of motion");
+    if (!consistent(c, d, held, down)) continue;
+    if (!(d.normal_force > 0.0))
+      return failed(StrideEnd::lift_off, "the stance foot's normal force is not compressive (" + std::to_string(d.normal_force) + ")");
+    PhaseStart out;
     out.ok = true;
     out.held = held;
     out.swing_foot = down ? SwingFoot::rolling : SwingFoot::air;
     return out;
   }
-  out.end = StrideEnd::no_active_set;
-  out.failure = "no set of held knee stops and loaded feet is consistent";
-  return out;
+  return failed(StrideEnd::no_active_set, "no set of held knee stops and loaded feet is consistent");
 }
 
 template <class T>
