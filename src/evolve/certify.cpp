@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/verdict.hpp"
@@ -68,6 +69,18 @@ void add_walk_checks(Certificate& c, const std::string& model, const analysis::G
   c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
 }
 
+// The exact model's walk and its stride maps, plain and differentiated.
+struct ExactAnalysis {
+  analysis::StrideMap map, jacobian;
+  analysis::GaitAnalysis walk;
+};
+
+ExactAnalysis analyse_exact(const KneedWalker& walker, int steps) {
+  ExactAnalysis a{kneed_section_map(walker), kneed_section_jacobian(walker), {}};
+  a.walk = analysis::analyse_gait(kneed_gait_series(walker, steps), &a.map, analysis::AnalysisSettings{}, &a.jacobian);
+  return a;
+}
+
 // The exact model's free walk from the walker's own start (section 4), with the exact Jacobian.
 struct ExactWalk {
   std::optional<analysis::GaitAnalysis> analysis;
@@ -79,9 +92,9 @@ ExactWalk exact_walk(const Walker& walker, int steps) {
   ExactWalk w;
   try {
     const KneedWalker k{kneed::mechanism_from_walker(walker), {kneed::initial_state(walker), false}, {}};
-    w.map = kneed_section_map(k);
-    const analysis::StrideMap jacobian = kneed_section_jacobian(k);
-    w.analysis = analysis::analyse_gait(kneed_gait_series(k, steps), &w.map, analysis::AnalysisSettings{}, &jacobian);
+    ExactAnalysis a = analyse_exact(k, steps);
+    w.map = std::move(a.map);
+    w.analysis = std::move(a.walk);
   } catch (const std::invalid_argument& e) {
     w.failure = e.what();
   }
@@ -101,18 +114,6 @@ void validate(const CertifySettings& s) {
   if (!(s.max_step_factor > 0 && s.max_step_factor <= 1)) bad("max_step_factor", s.max_step_factor, "within (0, 1]");
   if (!(s.jacobian_step > 0)) bad("jacobian_step", s.jacobian_step, "> 0");
   if (!(s.jacobian_tolerance > 0)) bad("jacobian_tolerance", s.jacobian_tolerance, "> 0");
-}
-
-// The exact model's walk and its stride maps, plain and differentiated.
-struct ExactAnalysis {
-  analysis::StrideMap map, jacobian;
-  analysis::GaitAnalysis walk;
-};
-
-ExactAnalysis analyse_exact(const KneedWalker& walker, int steps) {
-  ExactAnalysis a{kneed_section_map(walker), kneed_section_jacobian(walker), {}};
-  a.walk = analysis::analyse_gait(kneed_gait_series(walker, steps), &a.map, analysis::AnalysisSettings{}, &a.jacobian);
-  return a;
 }
 
 // The section's knee coordinates (swing_knee and its rate) when the knee rests on its stop: a

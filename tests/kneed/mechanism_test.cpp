@@ -67,6 +67,16 @@ TEST(KneedMechanism, ValidateNamesTheBadParameter) {
   bad = m;
   bad.gravity = 0.0;
   EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad = m;
+  bad.latch_holds_heel_strike = true;  // a latch that holds through the heel strike, but no latch
+  try {
+    validate(bad);
+    FAIL() << "latch_holds_heel_strike without stance_knee_latch was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("latch_holds_heel_strike"), std::string::npos) << e.what();
+  }
+  bad.stance_knee_latch = true;
+  EXPECT_NO_THROW(validate(bad));
 }
 
 }  // namespace
