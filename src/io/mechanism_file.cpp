@@ -99,11 +99,6 @@ KneedWalkerFile parse_kneed_walker(const std::string& text, const std::string& s
   return out;
 }
 
-bool describes_mechanism(const std::filesystem::path& path) {
-  const json doc = walker_json::parse_document(walker_json::read_text(path), path.string());
-  return doc.is_object() && doc.contains("mechanism");
-}
-
 KneedWalkerFile load_kneed_walker_file(const std::filesystem::path& path, bool allow_out_of_range) {
   const std::string text = walker_json::read_text(path);
   return parse_kneed_walker(text, path.string(), allow_out_of_range);

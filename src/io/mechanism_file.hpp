@@ -45,10 +45,6 @@ struct KneedWalkerFile {
   std::vector<std::string> warnings;  // out-of-range genes when they are allowed
 };
 
-// Whether the walker file describes a mechanism (its top level has "mechanism"), which only the
-// exact model simulates; false for a gene file.  Throws WalkerFileError when it cannot be read.
-bool describes_mechanism(const std::filesystem::path& path);
-
 KneedWalkerFile parse_kneed_walker(const std::string& text, const std::string& source, bool allow_out_of_range = false);
 KneedWalkerFile load_kneed_walker_file(const std::filesystem::path& path, bool allow_out_of_range = false);
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "commands/failure.hpp"
 #include "commands_test_support.hpp"
 #include "io/walker_file.hpp"
 #include "shared/file_text.hpp"
@@ -73,6 +74,19 @@ TEST(CertifyCommand, TheJacobianCheckFailsBelowWhatDifferencesCanResolve) {
   ASSERT_NE(c.first_failure(), nullptr);
   EXPECT_EQ(c.first_failure()->name, "jacobian");
   EXPECT_NE(c.verdict_line().find("max |J_fd - J|"), std::string::npos) << c.verdict_line();
+}
+
+// A model certify does not take (the rimless wheel) is a bad request that names the file and its model.
+TEST(CertifyCommand, AnotherModelIsRefusedNamingIt) {
+  CertifyRequest r;
+  r.walker.file = pdw_test::walkers + "rimless-wheel.json";
+  try {
+    certify(r);
+    FAIL() << "the rimless wheel was certified";
+  } catch (const pdw::commands::Failure& e) {
+    EXPECT_EQ(e.kind, pdw::commands::Failure::Kind::bad_request);
+    EXPECT_NE(std::string(e.what()).find("rimless-wheel.json is a rimless_wheel walker"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
