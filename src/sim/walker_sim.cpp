@@ -551,6 +551,31 @@ struct WalkerSim::Impl {
       return finish(Outcome::walking, "reached the time limit");
   }
 
+  // One step of the hybrid system: the flow up to the first impact in it (or its end), the events
+  // its guards saw, and the impact's reset; returns how far it went.
+  double step_to_next_impact(double remaining) {
+    const double h = integrate_to_next_impact(remaining);
+    state.time += h;
+    if (located && !placed && settings.impact_steps && settings.persistent_contacts) settle_before_impact();
+    detect_events();
+    if (located && settings.impact_steps) apply_impact();
+    return h;
+  }
+
+  // The end of a time step: the state canonical (and, after a heel strike, on the mechanism), then
+  // judged.
+  void end_step() {
+    trailing_foot = -1;
+    // With impact steps the state just after a heel strike is re-placed from its planar
+    // coordinates: ODE's joint drift (~2e-7 at ERP 0.2) and out-of-plane rounding go, and the
+    // stride map restarted from a walk's state is that walk's own next step.
+    if (struck_heel && settings.impact_steps && settings.persistent_contacts) place_on_full_state(full_state());
+    struck_heel = false;
+    bodies.canonicalise_quaternions();
+    measure();  // of the canonical state, as a restored run would measure it
+    judge();
+  }
+
   bool advance() {
     if (done) return false;
     try {
@@ -558,30 +583,13 @@ struct WalkerSim::Impl {
         // Up to the next impact or a full step: the steps after an impact start at the impact, so
         // a stride's integration grid is fixed relative to its own impacts and the stride map is a
         // continuous function of the section state (no dependence on the phase of a global grid).
-        state.time += integrate_to_next_impact(settings.dt);
-        if (located && !placed && settings.impact_steps && settings.persistent_contacts) settle_before_impact();
-        detect_events();
-        if (located && settings.impact_steps) apply_impact();
+        step_to_next_impact(settings.dt);
       } else {
         double remaining = settings.dt;
-        for (int impacts = 0; remaining > 1e-12 * settings.dt && impacts < 16; ++impacts) {
-          const double h = integrate_to_next_impact(remaining);
-          remaining -= h;
-          state.time += h;
-          if (located && !placed && settings.impact_steps && settings.persistent_contacts) settle_before_impact();
-          detect_events();
-          if (located && settings.impact_steps) apply_impact();
-        }
+        for (int impacts = 0; remaining > 1e-12 * settings.dt && impacts < 16; ++impacts)
+          remaining -= step_to_next_impact(remaining);
       }
-      trailing_foot = -1;
-      // With impact steps the state just after a heel strike is re-placed from its planar
-      // coordinates: ODE's joint drift (~2e-7 at ERP 0.2) and out-of-plane rounding go, and the
-      // stride map restarted from a walk's state is that walk's own next step.
-      if (struck_heel && settings.impact_steps && settings.persistent_contacts) place_on_full_state(full_state());
-      struck_heel = false;
-      bodies.canonicalise_quaternions();
-      measure();  // of the canonical state, as a restored run would measure it
-      judge();
+      end_step();
     } catch (const ode::OdeError& e) {
       finish(Outcome::ode_error, e.what() + at_time(state.time));
     }
