@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "model/initial_pose.hpp"
@@ -307,29 +308,42 @@ struct WalkerSim::Impl {
     // hover (~1e-7): whether an impact happened in this step is decided on the placed states, so
     // the decision agrees with the interpolant on both sides of every step boundary.
     if (interpolate && over_end > -placement_margin) {
-      const ode::WalkerBodyStates end = bodies.state();
-      const Planar to = planar();
-      auto placed_at = [&](double t) {
-        place_between(from, to, remaining, t);
-        measure();
-        return overshoot(a);
-      };
-      const double over_placed_start = placed_at(0.0), over_placed_end = placed_at(remaining);
-      if (over_placed_end >= 0.0 && over_placed_start < 0.0) {
-        ++located_impacts;
-        located = placed = true;
-        return first_root(placed_at, 0.0, over_placed_start, remaining, over_placed_end);
-      }
-      if (over_placed_end < 0.0) {
-        unlocated = a;
-        bodies.set_state(end);
-        measure();
-        return remaining;
-      }
-      bodies.set_state(end);
-      measure();
+      if (const auto h = locate_on_interpolant(a, from, remaining)) return *h;
     }
     if (!settings.locate_impacts || over_end < 0.0) return remaining;
+    return locate_by_shortened_step(a, start, over_start, remaining, interpolate ? std::nullopt : std::optional(over_end));
+  }
+
+  // The impact's instant on the interpolant between the step's ends (the bodies placed there), or
+  // the whole step when the placed end has not reached it; nothing (the bodies at the step's end)
+  // when the placed start is already past it, which the shortened step then resolves.
+  std::optional<double> locate_on_interpolant(const Armed& a, const Planar& from, double remaining) {
+    const ode::WalkerBodyStates end = bodies.state();
+    const Planar to = planar();
+    auto placed_at = [&](double t) {
+      place_between(from, to, remaining, t);
+      measure();
+      return overshoot(a);
+    };
+    const double over_placed_start = placed_at(0.0), over_placed_end = placed_at(remaining);
+    if (over_placed_end >= 0.0 && over_placed_start < 0.0) {
+      ++located_impacts;
+      located = placed = true;
+      return first_root(placed_at, 0.0, over_placed_start, remaining, over_placed_end);
+    }
+    bodies.set_state(end);
+    measure();
+    if (over_placed_end < 0.0) {
+      unlocated = a;
+      return remaining;
+    }
+    return std::nullopt;
+  }
+
+  // The impact's instant by shortened ODE steps from `start`; `over_end`: the overshoot at the end
+  // of the full step when the bodies are still there (else the full step is taken again).
+  double locate_by_shortened_step(const Armed& a, const ode::WalkerBodyStates& start, double over_start, double remaining,
+                                  std::optional<double> over_end) {
     ++located_impacts;
     located = true;
     auto stepped_to = [&](double t) {
@@ -337,7 +351,7 @@ struct WalkerSim::Impl {
       integrate(t);
       return overshoot(a);
     };
-    return first_root(stepped_to, 0.0, over_start, remaining, interpolate ? stepped_to(remaining) : over_end);
+    return first_root(stepped_to, 0.0, over_start, remaining, over_end ? *over_end : stepped_to(remaining));
   }
 
   // ODE leaves each step's bodies off their joints' velocity constraints by the step's centripetal
