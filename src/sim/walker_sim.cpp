@@ -442,41 +442,56 @@ struct WalkerSim::Impl {
     events.push_back(e);
   }
 
-  // After an impact step, a bent knee the impulse left on its stop (within knee_clearance, not
-  // opening) has struck it.
+  // The events the guards see after a step, leg by leg, each with its reset.
   void detect_events(bool after_impact = false) {
     const auto knees = state.knee_bent;
     for (int i = 0; i < 2; ++i) {
-      const double depth = probe.depth[i];
-      if (state.foot_down[i] && depth < -foot_clearance) {
-        state.foot_down[i] = false;
-        state.foot_cleared[i] = true;
-        record(GaitEventKind::toe_off, i, bodies.foot_lowest_point(i));
-      } else if (!state.foot_down[i] && !state.foot_cleared[i] && settings.persistent_contacts) {
-        state.foot_cleared[i] = depth < 0.0;
-      } else if (!state.foot_down[i] && depth >= 0.0 && !unlocated.foot[i]) {
-        state.foot_down[i] = true;
-        state.foot_cleared[i] = false;
-        const Eigen::Vector3d foot = bodies.foot_lowest_point(i);
-        const double ahead = foot.y() - bodies.foot_lowest_point(state.stance_leg).y();
-        if (i != state.stance_leg && ahead >= settings.min_step_fraction * bodies.leg_length()) {
-          heel_strike(i, foot);
-        } else {
-          ++state.scuffs;
-        }
-      }
-      const double flexion = probe.flexion[i];
-      if (!state.knee_bent[i] && knee_opens(i)) {
-        state.knee_bent[i] = true;
-      } else if (state.knee_bent[i] && !unlocated.knee[i] &&
-                 (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && probe.flexion_rate[i] <= release_speed))) {
-        state.knee_bent[i] = false;
-        // A knee strike has no contact point: the event carries the hip position.
-        record(GaitEventKind::knee_strike, i, bodies.hip());
-        if (walker.options.stance_knee_latch) lock_knee(i, true);
-      }
+      foot_event(i);
+      knee_event(i, after_impact);
     }
     if (state.knee_bent != knees) sync_knee_stops();
+  }
+
+  // A foot down rises clear of the ground (toe-off); an airborne one is found clear of it or lands.
+  void foot_event(int i) {
+    const double depth = probe.depth[i];
+    if (state.foot_down[i] && depth < -foot_clearance) {
+      state.foot_down[i] = false;
+      state.foot_cleared[i] = true;
+      record(GaitEventKind::toe_off, i, bodies.foot_lowest_point(i));
+    } else if (!state.foot_down[i] && !state.foot_cleared[i] && settings.persistent_contacts) {
+      state.foot_cleared[i] = depth < 0.0;
+    } else if (!state.foot_down[i] && depth >= 0.0 && !unlocated.foot[i]) {
+      foot_lands(i);
+    }
+  }
+
+  // A heel strike when the swing foot lands far enough ahead of the stance foot, else a scuff.
+  void foot_lands(int i) {
+    state.foot_down[i] = true;
+    state.foot_cleared[i] = false;
+    const Eigen::Vector3d foot = bodies.foot_lowest_point(i);
+    const double ahead = foot.y() - bodies.foot_lowest_point(state.stance_leg).y();
+    if (i != state.stance_leg && ahead >= settings.min_step_fraction * bodies.leg_length()) {
+      heel_strike(i, foot);
+    } else {
+      ++state.scuffs;
+    }
+  }
+
+  // A straight knee opens, or a bent one reaches its stop (a knee strike).  After an impact step,
+  // a bent knee the impulse left on its stop (within knee_clearance, not opening) has struck it.
+  void knee_event(int i, bool after_impact) {
+    const double flexion = probe.flexion[i];
+    if (!state.knee_bent[i] && knee_opens(i)) {
+      state.knee_bent[i] = true;
+    } else if (state.knee_bent[i] && !unlocated.knee[i] &&
+               (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && probe.flexion_rate[i] <= release_speed))) {
+      state.knee_bent[i] = false;
+      // A knee strike has no contact point: the event carries the hip position.
+      record(GaitEventKind::knee_strike, i, bodies.hip());
+      if (walker.options.stance_knee_latch) lock_knee(i, true);
+    }
   }
 
   void heel_strike(int leg, const Eigen::Vector3d& foot) {
