@@ -403,27 +403,35 @@ struct WalkerSim::Impl {
     const int landing = trailing_foot >= 0 ? 1 - trailing_foot : -1;
     const double landing_speed = landing >= 0 ? bodies.foot_normal_velocity(landing) : 0.0;
     solve_impact(before, h);
-    if (settings.coulomb_friction > 0.0 && trailing_foot >= 0 && state.foot_down[trailing_foot] && lifting(trailing_foot)) {
-      const ode::WalkerBodyStates first = bodies.state();
-      released_foot = trailing_foot;
-      bodies.set_state(before);
-      solve_impact(before, h);
-      released_foot = -1;
-      const bool landed = bodies.foot_normal_velocity(landing) > landing_stop_fraction * landing_speed;
-      if (!(landed && lifting(trailing_foot))) {
-        bodies.set_state(first);
-        measure();
-      }
-    }
+    if (settings.coulomb_friction > 0.0 && trailing_foot >= 0 && state.foot_down[trailing_foot] && lifting(trailing_foot))
+      solve_impact_frictionless_trailing_foot(before, h, landing, landing_speed);
     state.time += h;
     detect_events(/*after_impact=*/true);
     sync_knee_stops();
-    if (trailing_foot >= 0 && state.foot_down[trailing_foot] && lifting(trailing_foot)) {
-      state.foot_down[trailing_foot] = false;
-      state.foot_cleared[trailing_foot] = probe.depth[trailing_foot] < 0.0;
-      record(GaitEventKind::toe_off, trailing_foot, bodies.foot_lowest_point(trailing_foot));
-    }
+    if (trailing_foot >= 0 && state.foot_down[trailing_foot] && lifting(trailing_foot)) trailing_foot_leaves();
     trailing_foot = -1;
+  }
+
+  // The impulse solved again with the trailing foot's contact frictionless; kept when the foot
+  // still lifts and the landing foot has stopped, else the first solution (the bodies' state now)
+  // is put back.
+  void solve_impact_frictionless_trailing_foot(const ode::WalkerBodyStates& before, double h, int landing, double landing_speed) {
+    const ode::WalkerBodyStates first = bodies.state();
+    released_foot = trailing_foot;
+    bodies.set_state(before);
+    solve_impact(before, h);
+    released_foot = -1;
+    const bool landed = bodies.foot_normal_velocity(landing) > landing_stop_fraction * landing_speed;
+    if (!(landed && lifting(trailing_foot))) {
+      bodies.set_state(first);
+      measure();
+    }
+  }
+
+  void trailing_foot_leaves() {
+    state.foot_down[trailing_foot] = false;
+    state.foot_cleared[trailing_foot] = probe.depth[trailing_foot] < 0.0;
+    record(GaitEventKind::toe_off, trailing_foot, bodies.foot_lowest_point(trailing_foot));
   }
   int trailing_foot = -1;  // the stance foot of the heel strike being applied
   bool struck_heel = false;  // a heel strike happened in this advance
