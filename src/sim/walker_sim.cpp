@@ -557,27 +557,13 @@ struct WalkerSim::Impl {
     return s.str();
   }
 
+  // The guards on the whole run: a fall, a blow-up, then the limits.
   void judge() {
     const double t = state.time;
-    const double z = bodies.hip().z();
     // The full-state checks cost as much as a tenth of a step; a blow-up grows over many steps,
     // so every 8th step finds it as surely (the hip checks run every step).
     const bool full_check = (++judged % 8) == 0;
-    if (!std::isfinite(z) || (full_check && !bodies.finite()))
-      return finish(Outcome::blew_up, "state became NaN" + at_time(t));
-    if (z < settings.fall_fraction * hip_z0)
-      return finish(Outcome::fell, message("hip fell below ", settings.fall_fraction, " of its start height", at_time(t)));
-    if (z > settings.hip_rise_limit * hip_z0)
-      return finish(Outcome::blew_up, message("hip rose above ", settings.hip_rise_limit, " times its start height", at_time(t)));
-    if (full_check) {
-      const double L = bodies.leg_length();
-      if (bodies.hip_separation() > joint_separation_limit * L || bodies.knee_separation(0) > joint_separation_limit * L ||
-          bodies.knee_separation(1) > joint_separation_limit * L)
-        return finish(Outcome::blew_up, "a joint pulled apart" + at_time(t));
-      const double gain = (bodies.energy() - energy0) / (bodies.total_mass() * walker.gravity * L);
-      if (gain > energy_gain_limit)
-        return finish(Outcome::blew_up, message("mechanical energy rose by ", gain, " M|g|L", at_time(t)));
-    }
+    if (fell_or_blew_up(t, full_check)) return;
     if (settings.box_contact_is_fall && box_contacts > 0)
       return finish(Outcome::fell, "a thigh or shank box touched the ground" + at_time(t));
     if (settings.stall_time > 0 && t - state.last_heel_strike_time > settings.stall_time)
@@ -586,6 +572,36 @@ struct WalkerSim::Impl {
       return finish(Outcome::walking, "reached the step limit");
     if (settings.max_time > 0 && t >= settings.max_time - 1e-9 * settings.dt)
       return finish(Outcome::walking, "reached the time limit");
+  }
+
+  // True when the run has ended: the hip fell or rose too far, or (on a full check) the state is
+  // not finite or the solver failed.
+  bool fell_or_blew_up(double t, bool full_check) {
+    const double z = bodies.hip().z();
+    if (!std::isfinite(z) || (full_check && !bodies.finite()))
+      return stop(Outcome::blew_up, "state became NaN" + at_time(t));
+    if (z < settings.fall_fraction * hip_z0)
+      return stop(Outcome::fell, message("hip fell below ", settings.fall_fraction, " of its start height", at_time(t)));
+    if (z > settings.hip_rise_limit * hip_z0)
+      return stop(Outcome::blew_up, message("hip rose above ", settings.hip_rise_limit, " times its start height", at_time(t)));
+    return full_check && solver_failed(t);
+  }
+
+  // A joint pulled apart or mechanical energy gained: the integrator exploding.
+  bool solver_failed(double t) {
+    const double L = bodies.leg_length();
+    if (bodies.hip_separation() > joint_separation_limit * L || bodies.knee_separation(0) > joint_separation_limit * L ||
+        bodies.knee_separation(1) > joint_separation_limit * L)
+      return stop(Outcome::blew_up, "a joint pulled apart" + at_time(t));
+    const double gain = (bodies.energy() - energy0) / (bodies.total_mass() * walker.gravity * L);
+    if (gain > energy_gain_limit)
+      return stop(Outcome::blew_up, message("mechanical energy rose by ", gain, " M|g|L", at_time(t)));
+    return false;
+  }
+
+  bool stop(Outcome o, std::string why) {
+    finish(o, std::move(why));
+    return true;
   }
 
   // One step of the hybrid system: the flow up to the first impact in it (or its end), the events
