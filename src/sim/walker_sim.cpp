@@ -51,6 +51,60 @@ std::string at_time(double t) {
   return s.str();
 }
 
+// The planar state of the bodies and where the stance foot touches: what interpolation between
+// two steps works on.
+struct Planar {
+  std::array<double, WalkerSim::full_state_size> q;  // WalkerSim::full_state(): four angles, four rates
+  double contact_y;
+};
+
+// The planar state at time t into a step of length h from a to b, for feet of radius R: angles by
+// cubic Hermite interpolation with the rates as slopes (so the placed state's angles are C1 in the
+// impact time across step boundaries), rates linearly, the contact point by Hermite with the
+// rolling speed -R (stance shank rate) as slopes.
+Planar hermite_between(const Planar& a, const Planar& b, double h, double t, double R) {
+  const double u = t / h, u2 = u * u, u3 = u2 * u;
+  const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+  std::array<double, WalkerSim::full_state_size> q{};
+  for (int i = 0; i < 4; ++i) {
+    q[i] = h00 * a.q[i] + h10 * h * a.q[i + 4] + h01 * b.q[i] + h11 * h * b.q[i + 4];
+    q[i + 4] = (1 - u) * a.q[i + 4] + u * b.q[i + 4];
+  }
+  const double roll_a = -R * (a.q[4] - a.q[5]), roll_b = -R * (b.q[4] - b.q[5]);
+  const double y = h00 * a.contact_y + h10 * h * roll_a + h01 * b.contact_y + h11 * h * roll_b;
+  return {q, y};
+}
+
+// Illinois regula falsi on the step length for the first root of g (g(lo) < 0 <= g(hi)),
+// `at(t)` putting the bodies at t and returning g there: superlinear and bracketing, it ends
+// with the bodies at most impact_tolerance past the root, never before it (or the bracket
+// shorter than 1e-14 of the time step dt).
+template <class At>
+double first_root(At&& at, double lo, double g_lo, double hi, double g_hi, double dt) {
+  double f_lo = g_lo, f_hi = g_hi;  // Illinois-weighted ends
+  int last_side = 0;
+  bool at_hi = true;
+  for (int iteration = 0; iteration < 100 && g_hi > impact_tolerance && hi - lo > 1e-14 * dt; ++iteration) {
+    double t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+    const double g = at(t);
+    at_hi = g >= 0.0;
+    if (at_hi) {
+      hi = t;
+      g_hi = f_hi = g;
+      if (last_side == 1) f_lo *= 0.5;
+      last_side = 1;
+    } else {
+      lo = t;
+      f_lo = g;
+      if (last_side == -1) f_hi *= 0.5;
+      last_side = -1;
+    }
+  }
+  if (!at_hi) at(hi);
+  return hi;
+}
+
 }  // namespace
 
 struct WalkerSim::Impl {
@@ -232,59 +286,13 @@ struct WalkerSim::Impl {
     return worst;
   }
 
-  // The planar state of the bodies and where the stance foot touches: what interpolation between
-  // two steps works on.
-  struct Planar {
-    std::array<double, full_state_size> q;  // full_state(): four angles, four rates
-    double contact_y;
-  };
   Planar planar() const { return {full_state(), bodies.foot_lowest_point(state.stance_leg).y()}; }
 
   // The bodies placed exactly on the planar mechanism at time t into a step of length h from a
-  // to b: angles by cubic Hermite interpolation with the rates as slopes (so the placed state's
-  // angles are C1 in the impact time across step boundaries), rates linearly, the contact point
-  // by Hermite with the rolling speed -R (stance shank rate) as slopes.
+  // to b (hermite_between).
   void place_between(const Planar& a, const Planar& b, double h, double t) {
-    const double u = t / h, u2 = u * u, u3 = u2 * u;
-    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-    std::array<double, full_state_size> q{};
-    for (int i = 0; i < 4; ++i) {
-      q[i] = h00 * a.q[i] + h10 * h * a.q[i + 4] + h01 * b.q[i] + h11 * h * b.q[i + 4];
-      q[i + 4] = (1 - u) * a.q[i + 4] + u * b.q[i + 4];
-    }
-    const double R = walker.genes.sphere_radius;
-    const double roll_a = -R * (a.q[4] - a.q[5]), roll_b = -R * (b.q[4] - b.q[5]);
-    const double y = h00 * a.contact_y + h10 * h * roll_a + h01 * b.contact_y + h11 * h * roll_b;
-    bodies.set_planar_state(state.stance_leg, y, q);
-  }
-
-  // Illinois regula falsi on the step length for the first root of g (g(lo) < 0 <= g(hi)),
-  // `at(t)` putting the bodies at t and returning g there: superlinear and bracketing, it ends
-  // with the bodies at most impact_tolerance past the root, never before it.
-  template <class At>
-  double first_root(At&& at, double lo, double g_lo, double hi, double g_hi) {
-    double f_lo = g_lo, f_hi = g_hi;  // Illinois-weighted ends
-    int last_side = 0;
-    bool at_hi = true;
-    for (int iteration = 0; iteration < 100 && g_hi > impact_tolerance && hi - lo > 1e-14 * settings.dt; ++iteration) {
-      double t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
-      if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-      const double g = at(t);
-      at_hi = g >= 0.0;
-      if (at_hi) {
-        hi = t;
-        g_hi = f_hi = g;
-        if (last_side == 1) f_lo *= 0.5;
-        last_side = 1;
-      } else {
-        lo = t;
-        f_lo = g;
-        if (last_side == -1) f_hi *= 0.5;
-        last_side = -1;
-      }
-    }
-    if (!at_hi) at(hi);
-    return hi;
+    const Planar p = hermite_between(a, b, h, t, walker.genes.sphere_radius);
+    bodies.set_planar_state(state.stance_leg, p.contact_y, p.q);
   }
 
   // Advances by `remaining` or less: up to the start of the first new impact inside it.  With
@@ -329,7 +337,7 @@ struct WalkerSim::Impl {
     if (over_placed_end >= 0.0 && over_placed_start < 0.0) {
       ++located_impacts;
       located = placed = true;
-      return first_root(placed_at, 0.0, over_placed_start, remaining, over_placed_end);
+      return first_root(placed_at, 0.0, over_placed_start, remaining, over_placed_end, settings.dt);
     }
     bodies.set_state(end);
     measure();
@@ -351,7 +359,7 @@ struct WalkerSim::Impl {
       integrate(t);
       return overshoot(a);
     };
-    return first_root(stepped_to, 0.0, over_start, remaining, over_end ? *over_end : stepped_to(remaining));
+    return first_root(stepped_to, 0.0, over_start, remaining, over_end ? *over_end : stepped_to(remaining), settings.dt);
   }
 
   // ODE leaves each step's bodies off their joints' velocity constraints by the step's centripetal
