@@ -122,6 +122,24 @@ struct WalkerSim::Impl {
   int box_contacts = 0, located_impacts = 0;
   unsigned judged = 0;
 
+  // What the step loop asks of the bodies after every integration, asked once.
+  struct Probe {
+    std::array<double, 2> depth{}, flexion{}, flexion_rate{};
+  } probe;
+  struct Armed {
+    std::array<bool, 2> foot{false, false};
+    std::array<bool, 2> knee{false, false};
+  };
+  // Impacts armed in a step that ended within placement_margin of them without reaching them on
+  // the placed states: not registered from the raw state, which may be ~1e-7 past them.
+  Armed unlocated;
+  // Set by integrate_to_next_impact: it stopped at an impact (located), found on the interpolant
+  // (placed).
+  bool located = false, placed = false;
+  int released_foot = -1;  // a foot whose contact has no friction in the impulse step (apply_impact)
+  int trailing_foot = -1;  // the stance foot of the heel strike being applied
+  bool struck_heel = false;  // a heel strike happened in this advance
+
   Impl(const Walker& w, const SimSettings& s)
       : walker(w), settings(s), contact{.coulomb_friction = s.coulomb_friction}, bodies(world, w, contact) {
     // Both build on located impacts: unlocated, a landing is found 1e-4 deep and the scheme that
@@ -141,10 +159,7 @@ struct WalkerSim::Impl {
     measure();
   }
 
-  void lock_knee(int leg, bool locked) {
-    state.knee_locked[leg] = locked;
-    sync_knee_stops();
-  }
+  // The flow: ODE steps with the contacts and knee stops this instant calls for.
 
   // The knee stops as the bookkeeping says (latched, resting on the stop, or bent), for a step of
   // this kind.  A step shorter than dt holds a resting knee both ways: ODE enforces the joints'
@@ -172,6 +187,11 @@ struct WalkerSim::Impl {
       else if (kind == StepKind::settle) mode = K::none;
       bodies.set_knee_stop(i, mode, knee_clearance);
     }
+  }
+
+  void lock_knee(int leg, bool locked) {
+    state.knee_locked[leg] = locked;
+    sync_knee_stops();
   }
 
   // The feet's ground contacts for a step of this kind; a short step holds a resting foot both
@@ -210,14 +230,6 @@ struct WalkerSim::Impl {
     measure();
   }
 
-  // What the step loop asks of the bodies after every integration, asked once.
-  struct Probe {
-    std::array<double, 2> depth{}, flexion{}, flexion_rate{};
-  } probe;
-  struct Armed {
-    std::array<bool, 2> foot{false, false};
-    std::array<bool, 2> knee{false, false};
-  };
   void measure() {
     for (int i = 0; i < 2; ++i) {
       probe.depth[i] = bodies.foot_depth(i);
@@ -225,16 +237,26 @@ struct WalkerSim::Impl {
       probe.flexion_rate[i] = bodies.knee_flexion_rate(i);
     }
   }
-  // Below this opening rate a knee's flight off its stop would last less than about two steps
-  // (knee accelerations are ~1 rad/time^2), too short to resolve: it is held instead.  Holding it
-  // differs from the release and located re-strike it stands for by O(rate^2 / acceleration),
-  // 1e-6 at dt 0.001, shrinking as dt^2.
-  double hold_rate() const { return hold_rate_per_dt * settings.dt; }
-  bool knee_opens(int i) const {
-    if (probe.flexion[i] > knee_clearance) return true;
-    return settings.persistent_contacts && !state.knee_locked[i] && probe.flexion_rate[i] > hold_rate();
+
+  // ODE leaves each step's bodies off their joints' velocity constraints by the step's centripetal
+  // part (it enforces them at the next step), and an impact step would fold that correction into
+  // the impact's new set of contacts and stops (in which the trailing foot, say, lets go): the
+  // result would depend on how far into a step the impact fell.  So first a short step with the
+  // pre-impact contacts and stops held applies it.
+  void settle_before_impact() {
+    const double h = impact_step_fraction * settings.dt;
+    integrate(h, /*impact=*/false, /*settle=*/true);
+    state.time += h;
   }
 
+  std::array<double, full_state_size> full_state() const {
+    const int st = state.stance_leg, sw = 1 - st;
+    return {bodies.thigh_angle(st), bodies.knee_flexion(st), bodies.thigh_angle(sw), bodies.knee_flexion(sw),
+            bodies.thigh_rate(st), bodies.knee_flexion_rate(st), bodies.thigh_rate(sw), bodies.knee_flexion_rate(sw)};
+  }
+
+  // The guards (witness functions): impacts that may start in a step, how far past them it went,
+  // the events a step ended on, and the run's fall and blow-up checks.
 
   // Impacts that may start in the next step: airborne feet above the ground, bent knees off their
   // stops.  With impact steps, near an impact (within placement_margin) this is judged on the
@@ -270,9 +292,6 @@ struct WalkerSim::Impl {
     probe = kept;
     return placed;
   }
-  // Impacts armed in a step that ended within placement_margin of them without reaching them on
-  // the placed states: not registered from the raw state, which may be ~1e-7 past them.
-  Armed unlocated;
 
   // How far past its start the earliest armed impact has gone: the largest of the armed feet's
   // depths and the armed knees' overshoots past their stops (< 0 none crossed yet; -inf if none
@@ -285,6 +304,101 @@ struct WalkerSim::Impl {
     }
     return worst;
   }
+
+  // Below this opening rate a knee's flight off its stop would last less than about two steps
+  // (knee accelerations are ~1 rad/time^2), too short to resolve: it is held instead.  Holding it
+  // differs from the release and located re-strike it stands for by O(rate^2 / acceleration),
+  // 1e-6 at dt 0.001, shrinking as dt^2.
+  double hold_rate() const { return hold_rate_per_dt * settings.dt; }
+  bool knee_opens(int i) const {
+    if (probe.flexion[i] > knee_clearance) return true;
+    return settings.persistent_contacts && !state.knee_locked[i] && probe.flexion_rate[i] > hold_rate();
+  }
+
+  bool lifting(int leg) const { return bodies.foot_normal_velocity(leg) > lift_off_speed; }
+
+  // The events the guards see after a step, leg by leg, each with its reset.
+  void detect_events(bool after_impact = false) {
+    const auto knees = state.knee_bent;
+    for (int i = 0; i < 2; ++i) {
+      foot_event(i);
+      knee_event(i, after_impact);
+    }
+    if (state.knee_bent != knees) sync_knee_stops();
+  }
+
+  // A foot down rises clear of the ground (toe-off); an airborne one is found clear of it or lands.
+  void foot_event(int i) {
+    const double depth = probe.depth[i];
+    if (state.foot_down[i] && depth < -foot_clearance) {
+      state.foot_down[i] = false;
+      state.foot_cleared[i] = true;
+      record(GaitEventKind::toe_off, i, bodies.foot_lowest_point(i));
+    } else if (!state.foot_down[i] && !state.foot_cleared[i] && settings.persistent_contacts) {
+      state.foot_cleared[i] = depth < 0.0;
+    } else if (!state.foot_down[i] && depth >= 0.0 && !unlocated.foot[i]) {
+      foot_lands(i);
+    }
+  }
+
+  // A straight knee opens, or a bent one reaches its stop (a knee strike).  After an impact step,
+  // a bent knee the impulse left on its stop (within knee_clearance, not opening) has struck it.
+  void knee_event(int i, bool after_impact) {
+    const double flexion = probe.flexion[i];
+    if (!state.knee_bent[i] && knee_opens(i)) {
+      state.knee_bent[i] = true;
+    } else if (state.knee_bent[i] && !unlocated.knee[i] &&
+               (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && probe.flexion_rate[i] <= release_speed))) {
+      state.knee_bent[i] = false;
+      // A knee strike has no contact point: the event carries the hip position.
+      record(GaitEventKind::knee_strike, i, bodies.hip());
+      if (walker.options.stance_knee_latch) lock_knee(i, true);
+    }
+  }
+
+  // The guards on the whole run: a fall, a blow-up, then the limits.
+  void judge() {
+    const double t = state.time;
+    // The full-state checks cost as much as a tenth of a step; a blow-up grows over many steps,
+    // so every 8th step finds it as surely (the hip checks run every step).
+    const bool full_check = (++judged % 8) == 0;
+    if (fell_or_blew_up(t, full_check)) return;
+    if (settings.box_contact_is_fall && box_contacts > 0)
+      return finish(Outcome::fell, "a thigh or shank box touched the ground" + at_time(t));
+    if (settings.stall_time > 0 && t - state.last_heel_strike_time > settings.stall_time)
+      return finish(Outcome::stalled, message("no heel strike for ", settings.stall_time, " time units", at_time(t)));
+    if (settings.max_steps > 0 && state.steps >= settings.max_steps)
+      return finish(Outcome::walking, "reached the step limit");
+    if (settings.max_time > 0 && t >= settings.max_time - 1e-9 * settings.dt)
+      return finish(Outcome::walking, "reached the time limit");
+  }
+
+  // True when the run has ended: the hip fell or rose too far, or (on a full check) the state is
+  // not finite or the solver failed.
+  bool fell_or_blew_up(double t, bool full_check) {
+    const double z = bodies.hip().z();
+    if (!std::isfinite(z) || (full_check && !bodies.finite()))
+      return stop(Outcome::blew_up, "state became NaN" + at_time(t));
+    if (z < settings.fall_fraction * hip_z0)
+      return stop(Outcome::fell, message("hip fell below ", settings.fall_fraction, " of its start height", at_time(t)));
+    if (z > settings.hip_rise_limit * hip_z0)
+      return stop(Outcome::blew_up, message("hip rose above ", settings.hip_rise_limit, " times its start height", at_time(t)));
+    return full_check && solver_failed(t);
+  }
+
+  // A joint pulled apart or mechanical energy gained: the integrator exploding.
+  bool solver_failed(double t) {
+    const double L = bodies.leg_length();
+    if (bodies.hip_separation() > joint_separation_limit * L || bodies.knee_separation(0) > joint_separation_limit * L ||
+        bodies.knee_separation(1) > joint_separation_limit * L)
+      return stop(Outcome::blew_up, "a joint pulled apart" + at_time(t));
+    const double gain = (bodies.energy() - energy0) / (bodies.total_mass() * walker.gravity * L);
+    if (gain > energy_gain_limit)
+      return stop(Outcome::blew_up, message("mechanical energy rose by ", gain, " M|g|L", at_time(t)));
+    return false;
+  }
+
+  // Locating an impact inside the step: on the interpolant between its ends, or by shortened steps.
 
   Planar planar() const { return {full_state(), bodies.foot_lowest_point(state.stance_leg).y()}; }
 
@@ -301,7 +415,6 @@ struct WalkerSim::Impl {
   // in the step, where a shortened ODE step leaves kinks of order dt in the stride map each time an
   // impact crosses a step boundary.  Otherwise (or when the placed end state has not reached the
   // impact) the step itself is shortened.  Sets `located` when it stopped at an impact.
-  bool located = false, placed = false;
   double integrate_to_next_impact(double remaining) {
     located = placed = false;
     const Armed a = armed();
@@ -362,15 +475,43 @@ struct WalkerSim::Impl {
     return first_root(stepped_to, 0.0, over_start, remaining, over_end ? *over_end : stepped_to(remaining), settings.dt);
   }
 
-  // ODE leaves each step's bodies off their joints' velocity constraints by the step's centripetal
-  // part (it enforces them at the next step), and an impact step would fold that correction into
-  // the impact's new set of contacts and stops (in which the trailing foot, say, lets go): the
-  // result would depend on how far into a step the impact fell.  So first a short step with the
-  // pre-impact contacts and stops held applies it.
-  void settle_before_impact() {
-    const double h = impact_step_fraction * settings.dt;
-    integrate(h, /*impact=*/false, /*settle=*/true);
-    state.time += h;
+  // The resets: what an event does to the bodies and the bookkeeping.
+
+  // A heel strike when the swing foot lands far enough ahead of the stance foot, else a scuff.
+  void foot_lands(int i) {
+    state.foot_down[i] = true;
+    state.foot_cleared[i] = false;
+    const Eigen::Vector3d foot = bodies.foot_lowest_point(i);
+    const double ahead = foot.y() - bodies.foot_lowest_point(state.stance_leg).y();
+    if (i != state.stance_leg && ahead >= settings.min_step_fraction * bodies.leg_length()) {
+      heel_strike(i, foot);
+    } else {
+      ++state.scuffs;
+    }
+  }
+
+  void heel_strike(int leg, const Eigen::Vector3d& foot) {
+    const int old_stance = state.stance_leg;
+    state.steps += 1;
+    state.stance_leg = leg;
+    state.last_heel_strike_time = state.time;
+    record(GaitEventKind::heel_strike, leg, foot);
+    trailing_foot = old_stance;
+    struck_heel = true;
+    if (walker.options.stance_knee_latch) lock_knee(old_stance, false);
+  }
+
+  void record(GaitEventKind kind, int leg, const Eigen::Vector3d& where) {
+    GaitEvent e;
+    e.kind = kind;
+    e.time = state.time;
+    e.leg = leg;
+    e.step = state.steps;
+    e.foot_x = where.x();
+    e.foot_y = where.y();
+    e.foot_z = where.z();
+    e.hip_y = bodies.hip().y();
+    events.push_back(e);
   }
 
   // One impulse step from `before` (the bodies are there): a knee the impulse lets go of slower
@@ -390,7 +531,6 @@ struct WalkerSim::Impl {
       integrate(h, /*impact=*/true);
     }
   }
-  int released_foot = -1;  // a foot whose contact has no friction in the impulse step (apply_impact)
 
   // The impulse of the impact just located, in a step of its own; then the trailing foot of a
   // heel strike leaves the ground unless the impulse left it pressed.
@@ -441,91 +581,6 @@ struct WalkerSim::Impl {
     state.foot_cleared[trailing_foot] = probe.depth[trailing_foot] < 0.0;
     record(GaitEventKind::toe_off, trailing_foot, bodies.foot_lowest_point(trailing_foot));
   }
-  int trailing_foot = -1;  // the stance foot of the heel strike being applied
-  bool struck_heel = false;  // a heel strike happened in this advance
-  bool lifting(int leg) const { return bodies.foot_normal_velocity(leg) > lift_off_speed; }
-
-  void record(GaitEventKind kind, int leg, const Eigen::Vector3d& where) {
-    GaitEvent e;
-    e.kind = kind;
-    e.time = state.time;
-    e.leg = leg;
-    e.step = state.steps;
-    e.foot_x = where.x();
-    e.foot_y = where.y();
-    e.foot_z = where.z();
-    e.hip_y = bodies.hip().y();
-    events.push_back(e);
-  }
-
-  // The events the guards see after a step, leg by leg, each with its reset.
-  void detect_events(bool after_impact = false) {
-    const auto knees = state.knee_bent;
-    for (int i = 0; i < 2; ++i) {
-      foot_event(i);
-      knee_event(i, after_impact);
-    }
-    if (state.knee_bent != knees) sync_knee_stops();
-  }
-
-  // A foot down rises clear of the ground (toe-off); an airborne one is found clear of it or lands.
-  void foot_event(int i) {
-    const double depth = probe.depth[i];
-    if (state.foot_down[i] && depth < -foot_clearance) {
-      state.foot_down[i] = false;
-      state.foot_cleared[i] = true;
-      record(GaitEventKind::toe_off, i, bodies.foot_lowest_point(i));
-    } else if (!state.foot_down[i] && !state.foot_cleared[i] && settings.persistent_contacts) {
-      state.foot_cleared[i] = depth < 0.0;
-    } else if (!state.foot_down[i] && depth >= 0.0 && !unlocated.foot[i]) {
-      foot_lands(i);
-    }
-  }
-
-  // A heel strike when the swing foot lands far enough ahead of the stance foot, else a scuff.
-  void foot_lands(int i) {
-    state.foot_down[i] = true;
-    state.foot_cleared[i] = false;
-    const Eigen::Vector3d foot = bodies.foot_lowest_point(i);
-    const double ahead = foot.y() - bodies.foot_lowest_point(state.stance_leg).y();
-    if (i != state.stance_leg && ahead >= settings.min_step_fraction * bodies.leg_length()) {
-      heel_strike(i, foot);
-    } else {
-      ++state.scuffs;
-    }
-  }
-
-  // A straight knee opens, or a bent one reaches its stop (a knee strike).  After an impact step,
-  // a bent knee the impulse left on its stop (within knee_clearance, not opening) has struck it.
-  void knee_event(int i, bool after_impact) {
-    const double flexion = probe.flexion[i];
-    if (!state.knee_bent[i] && knee_opens(i)) {
-      state.knee_bent[i] = true;
-    } else if (state.knee_bent[i] && !unlocated.knee[i] &&
-               (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && probe.flexion_rate[i] <= release_speed))) {
-      state.knee_bent[i] = false;
-      // A knee strike has no contact point: the event carries the hip position.
-      record(GaitEventKind::knee_strike, i, bodies.hip());
-      if (walker.options.stance_knee_latch) lock_knee(i, true);
-    }
-  }
-
-  void heel_strike(int leg, const Eigen::Vector3d& foot) {
-    const int old_stance = state.stance_leg;
-    state.steps += 1;
-    state.stance_leg = leg;
-    state.last_heel_strike_time = state.time;
-    record(GaitEventKind::heel_strike, leg, foot);
-    trailing_foot = old_stance;
-    struck_heel = true;
-    if (walker.options.stance_knee_latch) lock_knee(old_stance, false);
-  }
-
-  std::array<double, full_state_size> full_state() const {
-    const int st = state.stance_leg, sw = 1 - st;
-    return {bodies.thigh_angle(st), bodies.knee_flexion(st), bodies.thigh_angle(sw), bodies.knee_flexion(sw),
-            bodies.thigh_rate(st), bodies.knee_flexion_rate(st), bodies.thigh_rate(sw), bodies.knee_flexion_rate(sw)};
-  }
 
   // The bodies placed exactly on the planar mechanism the coordinates describe (stance foot on the
   // ground where it stands, rolling) and the bookkeeping of a state just after a heel strike: the
@@ -549,68 +604,7 @@ struct WalkerSim::Impl {
     state.last_heel_strike_time = state.time;
   }
 
-  void finish(Outcome o, std::string why) {
-    done = true;
-    outcome = o;
-    reason = std::move(why);
-  }
-
-  // Builds a failure message only when there is a failure: a stream per step would cost more
-  // than the checks.
-  template <class... Parts>
-  static std::string message(const Parts&... parts) {
-    std::ostringstream s;
-    s.precision(4);
-    (s << ... << parts);
-    return s.str();
-  }
-
-  // The guards on the whole run: a fall, a blow-up, then the limits.
-  void judge() {
-    const double t = state.time;
-    // The full-state checks cost as much as a tenth of a step; a blow-up grows over many steps,
-    // so every 8th step finds it as surely (the hip checks run every step).
-    const bool full_check = (++judged % 8) == 0;
-    if (fell_or_blew_up(t, full_check)) return;
-    if (settings.box_contact_is_fall && box_contacts > 0)
-      return finish(Outcome::fell, "a thigh or shank box touched the ground" + at_time(t));
-    if (settings.stall_time > 0 && t - state.last_heel_strike_time > settings.stall_time)
-      return finish(Outcome::stalled, message("no heel strike for ", settings.stall_time, " time units", at_time(t)));
-    if (settings.max_steps > 0 && state.steps >= settings.max_steps)
-      return finish(Outcome::walking, "reached the step limit");
-    if (settings.max_time > 0 && t >= settings.max_time - 1e-9 * settings.dt)
-      return finish(Outcome::walking, "reached the time limit");
-  }
-
-  // True when the run has ended: the hip fell or rose too far, or (on a full check) the state is
-  // not finite or the solver failed.
-  bool fell_or_blew_up(double t, bool full_check) {
-    const double z = bodies.hip().z();
-    if (!std::isfinite(z) || (full_check && !bodies.finite()))
-      return stop(Outcome::blew_up, "state became NaN" + at_time(t));
-    if (z < settings.fall_fraction * hip_z0)
-      return stop(Outcome::fell, message("hip fell below ", settings.fall_fraction, " of its start height", at_time(t)));
-    if (z > settings.hip_rise_limit * hip_z0)
-      return stop(Outcome::blew_up, message("hip rose above ", settings.hip_rise_limit, " times its start height", at_time(t)));
-    return full_check && solver_failed(t);
-  }
-
-  // A joint pulled apart or mechanical energy gained: the integrator exploding.
-  bool solver_failed(double t) {
-    const double L = bodies.leg_length();
-    if (bodies.hip_separation() > joint_separation_limit * L || bodies.knee_separation(0) > joint_separation_limit * L ||
-        bodies.knee_separation(1) > joint_separation_limit * L)
-      return stop(Outcome::blew_up, "a joint pulled apart" + at_time(t));
-    const double gain = (bodies.energy() - energy0) / (bodies.total_mass() * walker.gravity * L);
-    if (gain > energy_gain_limit)
-      return stop(Outcome::blew_up, message("mechanical energy rose by ", gain, " M|g|L", at_time(t)));
-    return false;
-  }
-
-  bool stop(Outcome o, std::string why) {
-    finish(o, std::move(why));
-    return true;
-  }
+  // The step loop.
 
   // One step of the hybrid system: the flow up to the first impact in it (or its end), the events
   // its guards saw, and the impact's reset; returns how far it went.
@@ -655,6 +649,27 @@ struct WalkerSim::Impl {
       finish(Outcome::ode_error, e.what() + at_time(state.time));
     }
     return !done;
+  }
+
+  void finish(Outcome o, std::string why) {
+    done = true;
+    outcome = o;
+    reason = std::move(why);
+  }
+
+  bool stop(Outcome o, std::string why) {
+    finish(o, std::move(why));
+    return true;
+  }
+
+  // Builds a failure message only when there is a failure: a stream per step would cost more
+  // than the checks.
+  template <class... Parts>
+  static std::string message(const Parts&... parts) {
+    std::ostringstream s;
+    s.precision(4);
+    (s << ... << parts);
+    return s.str();
   }
 };
 
