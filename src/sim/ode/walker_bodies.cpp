@@ -43,6 +43,63 @@ void set_body_mass(dBodyID body, const MassProperties& p) {
   dBodySetMass(body, &m);
 }
 
+// Makes one step's ground contact joints in `group`.
+struct ContactMaker {
+  dWorldID world;
+  dJointGroupID group;
+  double coulomb_friction;  // 0: unbounded
+
+  // No bounce: plastic impacts (section 2).  Friction unbounded (no slip, section 2), or Coulomb's:
+  // the friction pyramid bounds each tangential row by mu times the normal row's force.
+  void attach(dContact& contact, dBodyID body, bool frictionless = false) const {
+    if (frictionless) {
+      contact.surface.mu = 0.0;  // ODE makes no tangential rows for mu = 0
+    } else if (coulomb_friction > 0.0) {
+      contact.surface.mode |= dContactApprox1;
+      contact.surface.mu = coulomb_friction;
+    } else {
+      contact.surface.mu = dInfinity;
+    }
+    const dJointID j = dJointCreateContact(world, group, &contact);
+    dJointAttach(j, body, nullptr);
+  }
+
+  // The contact at the sphere's lowest point p.  Its depth is left to the normal row's target
+  // velocity `motion` (ODE's own push-out only pushes, and only beyond the surface layer).
+  void foot_contact(const Eigen::Vector3d& p, dGeomID foot, dGeomID ground, dBodyID shank, double motion,
+                    bool frictionless) const {
+    dContact contact{};
+    for (int k = 0; k < 3; ++k) contact.geom.pos[k] = p[k];
+    contact.geom.normal[2] = 1.0;
+    contact.geom.depth = 0.0;
+    contact.geom.g1 = foot;
+    contact.geom.g2 = ground;
+    contact.surface.mode = dContactMotionN;
+    contact.surface.motionN = motion;
+    attach(contact, shank, frictionless);
+  }
+
+  // The lowest point p pinned where it is, its height pulled to the ground by the joint's ERP
+  // (world ERP scaled to the step: the same speed as a resting contact's).
+  void pinned_foot(const Eigen::Vector3d& p, dBodyID shank) const {
+    const dJointID j = dJointCreateBall(world, group);
+    dJointAttach(j, shank, nullptr);
+    dJointSetBallAnchor(j, p.x(), p.y(), p.z());
+    dJointSetBallAnchor2(j, p.x(), p.y(), 0.0);
+  }
+
+  // ODE's own contacts of a geom touching the ground; returns how many.
+  int collisions(dGeomID geom, dGeomID ground) const {
+    dContact contact[4];
+    const int n = dCollide(geom, ground, 4, &contact[0].geom, sizeof(dContact));
+    for (int k = 0; k < n; ++k) {
+      contact[k].surface.mode = 0;
+      attach(contact[k], dGeomGetBody(geom));
+    }
+    return n;
+  }
+};
+
 }  // namespace
 
 WalkerBodies::WalkerBodies(World& world, const Walker& walker, const ContactSettings& contact)
@@ -216,58 +273,21 @@ void WalkerBodies::canonicalise_quaternions() {
 }
 
 int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<FootGround, 2>& feet, double depth_rate) {
+  const ContactMaker make{dBodyGetWorld(legs_[0].thigh), group, coulomb_friction_};
   int box_contacts = 0;
-  const dWorldID w = dBodyGetWorld(legs_[0].thigh);
-  // No bounce: plastic impacts (section 2).  Friction unbounded (no slip, section 2), or Coulomb's:
-  // the friction pyramid bounds each tangential row by mu times the normal row's force.
-  auto attach = [&](dContact& contact, dBodyID body, bool frictionless = false) {
-    if (frictionless) {
-      contact.surface.mu = 0.0;  // ODE makes no tangential rows for mu = 0
-    } else if (coulomb_friction_ > 0.0) {
-      contact.surface.mode |= dContactApprox1;
-      contact.surface.mu = coulomb_friction_;
-    } else {
-      contact.surface.mu = dInfinity;
-    }
-    const dJointID j = dJointCreateContact(w, group, &contact);
-    dJointAttach(j, body, nullptr);
-  };
   for (int i = 0; i < 2; ++i) {
-    Leg& leg = legs_[i];
+    const Leg& leg = legs_[i];
     const double depth = foot_depth(i);
     if (feet[i] == FootGround::resting || feet[i] == FootGround::frictionless ||
         (feet[i] == FootGround::may_land && depth >= 0.0)) {
-      // The contact at the sphere's lowest point.  Its depth is left to the normal row's target
-      // velocity (ODE's own push-out only pushes, and only beyond the surface layer).
-      dContact contact{};
-      const Eigen::Vector3d p = foot_lowest_point(i);
-      for (int k = 0; k < 3; ++k) contact.geom.pos[k] = p[k];
-      contact.geom.normal[2] = 1.0;
-      contact.geom.depth = 0.0;
-      contact.geom.g1 = leg.foot.id();
-      contact.geom.g2 = ground_.id();
-      contact.surface.mode = dContactMotionN;
-      contact.surface.motionN = depth_rate * depth;
-      attach(contact, leg.shank, feet[i] == FootGround::frictionless);
+      make.foot_contact(foot_lowest_point(i), leg.foot.id(), ground_.id(), leg.shank, depth_rate * depth,
+                        feet[i] == FootGround::frictionless);
     } else if (feet[i] == FootGround::held) {
-      // The lowest point pinned where it is, its height pulled to the ground by the joint's ERP
-      // (world ERP scaled to the step: the same speed as a resting contact's).
-      const Eigen::Vector3d p = foot_lowest_point(i);
-      const dJointID j = dJointCreateBall(w, group);
-      dJointAttach(j, leg.shank, nullptr);
-      dJointSetBallAnchor(j, p.x(), p.y(), p.z());
-      dJointSetBallAnchor2(j, p.x(), p.y(), 0.0);
+      make.pinned_foot(foot_lowest_point(i), leg.shank);
     }
-    for (const Geom* geom : {&leg.foot, &leg.shank_box, &leg.thigh_box}) {
-      if (geom == &leg.foot && feet[i] != FootGround::collide) continue;
-      dContact contact[4];
-      const int n = dCollide(geom->id(), ground_.id(), 4, &contact[0].geom, sizeof(dContact));
-      for (int k = 0; k < n; ++k) {
-        contact[k].surface.mode = 0;
-        attach(contact[k], dGeomGetBody(geom->id()));
-      }
-      if (geom != &leg.foot) box_contacts += n;
-    }
+    if (feet[i] == FootGround::collide) make.collisions(leg.foot.id(), ground_.id());
+    box_contacts += make.collisions(leg.shank_box.id(), ground_.id());
+    box_contacts += make.collisions(leg.thigh_box.id(), ground_.id());
   }
   return box_contacts;
 }
