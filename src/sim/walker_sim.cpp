@@ -436,8 +436,8 @@ struct WalkerSim::Impl {
   }
 
   // The impact's instant on the interpolant between the step's ends (the bodies placed there), or
-  // the whole step when the placed end has not reached it; nothing (the bodies at the step's end)
-  // when the placed start is already past it, which the shortened step then resolves.
+  // the whole step when the placed end has not reached it; nothing (the bodies back at the step's
+  // end) when the placed start is already past it: the raw state's overshoot then decides.
   std::optional<double> locate_on_interpolant(const Armed& a, const Planar& from, double remaining) {
     const ode::WalkerBodyStates end = bodies.state();
     const Planar to = planar();
