@@ -30,6 +30,10 @@ void add_simulate(CLI::App& app) {
   pdw::app::add_sim_flags(*cmd, o->sim, pdw::app::dt_flag | pdw::app::coulomb_friction_flag | pdw::app::no_impact_steps_flag | pdw::app::plain_stepping_flag);
   cmd->add_option("--out", o->out, "Write summary.json, trajectory.csv and events.csv into this folder (without it the summary is printed)");
   add_setting_flag(*cmd, "--sample-interval", o->sample_interval, number_setting(1e-6, 1e6, "time units", "Time between trajectory.csv rows"));
+  cmd->add_flag("--section-rows", o->section_rows,
+                "trajectory.csv also gets a row just after each heel strike's impact (the model's Poincare section) and, "
+                "after its usual columns, heel_strikes (counting those rows) and the section state stance_thigh ... "
+                "swing_knee_rate: pdw analyse --trajectory FILE --event \"heel_strikes switches up\" then takes the model's sections");
   cmd->add_option("--model", o->model,
                   "A gene walker's model: ode (the ODE walker, default) or kneed (the exact planar model; --dt and "
                   "--plain-stepping do not apply).  Any other walker file has one model, its own")

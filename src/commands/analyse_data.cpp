@@ -18,27 +18,40 @@ namespace {
 
 using nlohmann::json;
 
-// The sample interval of a trajectory: Rosenstein's method needs equally spaced samples.
-double sample_interval(const analysis::DataTable& t) {
+// The sample interval of a trajectory, or none with `why` saying where the samples are not
+// equally spaced: Rosenstein's method needs equally spaced samples.
+std::optional<double> sample_interval(const analysis::DataTable& t, std::string& why) {
   const int tc = t.time_column();
   if (tc < 0) return 1.0;  // one time unit a sample
   const double dt = (t.at(t.rows() - 1, tc) - t.at(0, tc)) / static_cast<double>(t.rows() - 1);
   for (std::size_t r = 1; r < t.rows(); ++r) {
     const double step = t.at(r, tc) - t.at(r - 1, tc);
-    if (std::abs(step - dt) > 1e-6 * dt + 1e-12 * std::abs(t.at(r, tc)))
-      throw std::invalid_argument(t.source + ": " + t.where(r) + ": samples " + exact_text(step) + " apart, the mean is " +
-                                  exact_text(dt) + ": the Lyapunov exponent needs equally spaced samples (resample first)");
+    if (std::abs(step - dt) > 1e-6 * dt + 1e-12 * std::abs(t.at(r, tc))) {
+      why = t.source + ": " + t.where(r) + ": samples " + exact_text(step) + " apart, the mean is " + exact_text(dt) +
+            ": the Lyapunov exponent needs equally spaced samples (resample first)";
+      return std::nullopt;
+    }
   }
   return dt;
 }
 
+// With sections (`stride_time` known) unequally spaced samples cost the exponent only, which then
+// says why; without, the exponent is all that was asked for and the trajectory is refused.
 analysis::LyapunovEstimate trajectory_exponent(const analysis::DataTable& t, const AnalyseDataRequest& r,
-                                               double stride_time) {
+                                               double stride_time, bool has_sections) {
+  std::string why;
+  const std::optional<double> dt = sample_interval(t, why);
+  if (!dt) {
+    if (!has_sections) throw std::invalid_argument(why);
+    analysis::LyapunovEstimate none;
+    none.failure = why;
+    return none;
+  }
   const auto use = r.embed.empty() ? analysis::state_columns(t, r.columns) : analysis::state_columns(t, {r.embed});
   std::vector<std::vector<double>> columns(use.size());
   for (std::size_t i = 0; i < use.size(); ++i)
     for (std::size_t row = 0; row < t.rows(); ++row) columns[i].push_back(t.at(row, use[i]));
-  return analysis::largest_lyapunov_exponent(columns, sample_interval(t), r.lyapunov, stride_time);
+  return analysis::largest_lyapunov_exponent(columns, *dt, r.lyapunov, stride_time);
 }
 
 double mean_step(const analysis::GaitSeries& s) {
@@ -151,7 +164,7 @@ AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
   }
   if (trajectory) {
     if (!series) analysis::check_analysable(table, analysis::state_columns(table, r.columns));
-    result.lyapunov = trajectory_exponent(table, r, series ? mean_step(*series) : NAN);
+    result.lyapunov = trajectory_exponent(table, r, series ? mean_step(*series) : NAN, series.has_value());
   }
   if (result.sections) {
     result.gait = data_gait_json(*result.sections, source, result.lyapunov ? &*result.lyapunov : nullptr);

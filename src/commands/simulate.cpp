@@ -16,7 +16,8 @@ SimulateResult simulate(const SimulateRequest& r) {
   // nothing else would end the walk).  The stall and fall guards still end a walk that stops.
   const models::SimulationLimits limits{.max_steps = r.sim.max_steps,
                                         .max_time = r.seconds.value_or(r.sim.max_steps > 0 ? 0.0 : 60.0),
-                                        .sample_interval = r.out.empty() ? 0.0 : r.sample_interval};
+                                        .sample_interval = r.out.empty() ? 0.0 : r.sample_interval,
+                                        .section_rows = r.section_rows && !r.out.empty()};
   const auto model = models::open_walker_file(r.walker.file, {.model = r.model, .allow_out_of_range = r.walker.allow_out_of_range, .sim = r.sim});
   const auto t0 = std::chrono::steady_clock::now();
   SimulateResult result{model->name(), model->simulate(limits), {}, model->warnings(), {}};

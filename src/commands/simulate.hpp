@@ -21,6 +21,7 @@ struct SimulateRequest {
   std::string model;               // empty: the file's own; "ode" or "kneed" for a gene walker
   std::optional<double> seconds;   // simulated time limit (0 = none); unset: 60, or none when sim.max_steps is set
   double sample_interval = 0.01;   // time between trajectory rows (with out)
+  bool section_rows = false;       // and a row at each section (models::SimulationLimits::section_rows)
   SimSettings sim;                 // its max_steps: the heel strikes to walk (0 = no limit); the rest the ODE walker's
   std::filesystem::path out;       // folder for the three files; empty: none, no trajectory kept
 };

@@ -29,10 +29,35 @@ Sample sample_of(const kneed::WalkSample& k) {
     s.knee[i] = k.knee[i];
     s.knee_rate[i] = k.knee_rate[i];
     s.thigh_angle[i] = k.thigh[i];
+    s.thigh_rate[i] = k.thigh_rate[i];
     s.foot_contact[i] = k.foot_contact[i];
   }
   s.energy = k.energy;
+  s.stance_leg = k.stance_leg;
   return s;
+}
+
+// The interval's samples with the sections between them in time, each counted in heel_strikes.  A
+// sample at a heel strike's very instant is the state before the impact (kneed/walk.cpp's Sampler
+// takes it in the stride that ends there): the section replaces it.
+std::vector<Sample> with_sections(const std::vector<kneed::WalkSample>& samples, const std::vector<kneed::WalkSample>& sections) {
+  std::vector<Sample> out;
+  out.reserve(samples.size() + sections.size());
+  std::size_t next = 0;
+  for (const kneed::WalkSample& k : samples) {
+    for (; next < sections.size() && sections[next].time <= k.time; ++next) {
+      out.push_back(sample_of(sections[next]));
+      out.back().heel_strikes = static_cast<int>(next) + 1;
+    }
+    if (next > 0 && sections[next - 1].time == k.time) continue;
+    out.push_back(sample_of(k));
+    out.back().heel_strikes = static_cast<int>(next);
+  }
+  for (; next < sections.size(); ++next) {
+    out.push_back(sample_of(sections[next]));
+    out.back().heel_strikes = static_cast<int>(next) + 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -58,8 +83,9 @@ SimResult simulate_kneed(const KneedWalker& walker, const SimSettings& settings)
     r.hip_dz_max = std::max(r.hip_dz_max, dz);
     dz_integral += dz * (k.time - last_t);
     last_t = k.time;
-    if (interval > 0) r.samples.push_back(sample_of(k));
+    if (interval > 0 && !settings.section_samples) r.samples.push_back(sample_of(k));
   }
+  if (settings.section_samples) r.samples = with_sections(interval > 0 ? w.samples : std::vector<kneed::WalkSample>{}, w.sections);
   const kneed::WalkSample& last = w.samples.empty() ? first : w.samples.back();
   r.hip_end[1] = last.hip_y;
   r.hip_end[2] = last.hip_z;

@@ -3,7 +3,7 @@
 namespace pdw::io {
 
 nlohmann::json to_json(const SimSettings& s) {
-  return {{"dt", s.dt},
+  nlohmann::json j = {{"dt", s.dt},
           {"max_time", s.max_time},
           {"max_steps", s.max_steps},
           {"locate_impacts", s.locate_impacts},
@@ -18,6 +18,8 @@ nlohmann::json to_json(const SimSettings& s) {
           {"box_contact_is_fall", s.box_contact_is_fall},
           {"sample_interval", s.sample_interval},
           {"scene_interval", s.scene_interval}};
+  if (s.section_samples) j["section_samples"] = true;  // absent, as before the option, when off
+  return j;
 }
 
 nlohmann::json summary_json(const SimResult& r) {

@@ -30,10 +30,11 @@ template <class S, class F>
   requires std::same_as<std::remove_const_t<S>, SimSettings>
 void members(S& s, F&& f) {
   auto& [dt, max_time, max_steps, locate_impacts, align_steps_to_impacts, impact_steps, persistent_contacts, coulomb_friction,
-         fall_fraction, hip_rise_limit, stall_time, min_step_fraction, box_contact_is_fall, sample_interval, scene_interval] = s;
+         fall_fraction, hip_rise_limit, stall_time, min_step_fraction, box_contact_is_fall, sample_interval, scene_interval,
+         section_samples] = s;
   f(dt), f(max_time), f(max_steps), f(locate_impacts), f(align_steps_to_impacts), f(impact_steps), f(persistent_contacts),
       f(coulomb_friction), f(fall_fraction), f(hip_rise_limit), f(stall_time), f(min_step_fraction), f(box_contact_is_fall), f(sample_interval),
-      f(scene_interval);
+      f(scene_interval), f(section_samples);
 }
 
 template <class S, class F>

@@ -93,6 +93,7 @@ WalkSample sample_of(const Model& model, const HybridState<double>& x) {
     s.foot_contact[leg] = model_leg == 0 || x.swing_foot != SwingFoot::air;
   }
   s.energy = support_energy(model, ss, y_ref);
+  s.stance_leg = x.stance_leg;
   return s;
 }
 
@@ -146,6 +147,7 @@ WalkTrajectory simulate_walk(const Model& model, const Settings& settings, const
       return w;
     }
     x = r.state;
+    w.sections.push_back(sample_of(model, x));
     ++w.steps;
     w.time = x.time;
   }

@@ -34,6 +34,7 @@ struct WalkSample {
   std::array<double, 2> thigh{}, thigh_rate{}, knee{}, knee_rate{};  // physical legs 0, 1
   std::array<bool, 2> foot_contact{false, false};
   double energy = 0.0;
+  int stance_leg = 0;
 };
 
 struct WalkTrajectory {
@@ -42,6 +43,7 @@ struct WalkTrajectory {
   int steps = 0;                           // heel strikes
   double time = 0.0;
   std::vector<WalkSample> samples;         // at exact multiples of the interval (none if 0)
+  std::vector<WalkSample> sections;        // just after each heel strike's impact (walk_gait_series' sections)
   std::vector<StrideEvent> events;
 };
 

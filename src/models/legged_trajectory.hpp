@@ -1,7 +1,8 @@
 #pragma once
 // The legged walkers' simulation result (sim/simulate.hpp's SimResult, which the ODE walker and the
 // exact model both fill) as a models::Trajectory: the columns of trajectory.csv as pdw simulate
-// always wrote them, the events, the scene snapshots as frames, and summary.json's walk fields.
+// always wrote them (with SimSettings::section_samples, a row at each section and the section's
+// columns after them), the events, the scene snapshots as frames, and summary.json's walk fields.
 
 #include "models/model.hpp"
 #include "sim/simulate.hpp"

@@ -44,6 +44,10 @@ struct SimulationLimits {
   double max_time = 0.0;         // simulated time; 0 = no limit (not both 0)
   double sample_interval = 0.0;  // between trajectory rows; 0 = no rows
   double frame_interval = 0.0;   // between drawn frames (Trajectory::frames); 0 = none
+  // Legged walkers: also a row at each Poincare section (just after a heel strike's impact), and
+  // after the usual columns a heel_strikes counter and the section state by role (stance_thigh,
+  // ..., swing_knee_rate), so that `pdw analyse --trajectory` finds the model's own sections.
+  bool section_rows = false;
 };
 
 // A simulated walk: named columns sampled in time (for plots and trajectory.csv), the events

@@ -51,11 +51,22 @@ SimResult simulate(const Walker& walker, const SimSettings& settings) {
   for (int k = 0; k < 3; ++k) r.hip_start[k] = first.hip[k];
   const double z0 = first.hip[2];
   Schedule samples{settings.sample_interval}, scenes{settings.scene_interval};
-  auto record = [&] {
-    if (samples.due(sim.time(), settings.dt)) r.samples.push_back(sim.sample());
+  int sections = 0;
+  // `section`: the state is a Poincare section (one sample, also when the interval's is due now).
+  auto record = [&](bool section = false) {
+    sections += section;
+    if (samples.due(sim.time(), settings.dt) || section) {
+      r.samples.push_back(sim.sample());
+      r.samples.back().heel_strikes = sections;
+    }
     if (scenes.due(sim.time(), settings.dt)) r.scenes.push_back(sim.scene());
   };
   record();
+  // As evolve/walker_stride_map.cpp takes the section: right after the advance that found the
+  // heel strike when it applies the impact in its own step, else after the next advance.
+  const bool impact_in_step = settings.impact_steps && settings.locate_impacts;
+  int strikes_seen = 0;
+  bool section_next = false;
   double dz_integral = 0.0;
   double last_t = 0.0;
   Sample now = first;
@@ -67,7 +78,14 @@ SimResult simulate(const Walker& walker, const SimSettings& settings) {
       dz_integral += dz * (sim.time() - last_t);
     }
     last_t = sim.time();
-    record();
+    bool section = section_next;
+    section_next = false;
+    if (settings.section_samples && sim.steps() > strikes_seen) {
+      strikes_seen = sim.steps();
+      if (impact_in_step) section = true;
+      else section_next = true;
+    }
+    record(section);
     if (sim.finished()) break;
   }
   r.outcome = sim.outcome();

@@ -42,6 +42,10 @@ struct SimSettings {
   // every `scene_interval` (0 = none), both on exact multiples of the interval.
   double sample_interval = 0.0;
   double scene_interval = 0.0;
+  // Also a sample at each Poincare section (just after a heel strike's impact, where the stride
+  // map takes it), between the interval's, with Sample::heel_strikes counting them: a trajectory
+  // another tool can cut into the model's own sections (pdw simulate --section-rows).
+  bool section_samples = false;
 };
 
 struct GaitEvent {
@@ -60,8 +64,13 @@ struct Sample {
   double hip_angle = 0.0, hip_rate = 0.0;  // leg 1 thigh relative to leg 0 thigh
   double knee[2] = {0, 0}, knee_rate[2] = {0, 0};   // flexion, >= 0 at the stop
   double thigh_angle[2] = {0, 0};  // to the slope normal, positive = forward (down the slope)
+  double thigh_rate[2] = {0, 0};
   bool foot_contact[2] = {false, false};
   double energy = 0.0;             // kinetic + potential (tilted gravity), total mechanical
+  int stance_leg = 0;
+  // With SimSettings::section_samples: the Poincare sections so far, this sample's own included;
+  // it grows at the sample taken just after a heel strike's impact (the model's section).
+  int heel_strikes = 0;
 };
 
 struct SimResult {

@@ -716,9 +716,11 @@ Sample WalkerSim::sample() const {
     s.knee[i] = b.knee_flexion(i);
     s.knee_rate[i] = b.knee_flexion_rate(i);
     s.thigh_angle[i] = b.thigh_angle(i);
+    s.thigh_rate[i] = b.thigh_rate(i);
     s.foot_contact[i] = impl_->state.foot_down[i];
   }
   s.energy = b.energy();
+  s.stance_leg = impl_->state.stance_leg;
   return s;
 }
 

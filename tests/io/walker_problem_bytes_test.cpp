@@ -31,6 +31,7 @@ evolve::WalkerProblemSettings unusual_settings() {
   s.sim.box_contact_is_fall = true;
   s.sim.sample_interval = 0.03;
   s.sim.scene_interval = 0.04;
+  s.sim.section_samples = true;
   s.stages = {{6.0, 0, {1, 2, 3, 4, 5}}, {12.0, 7, {0.5, 0.25, 0.125, 0.0625, 1e-300}}};
   return s;
 }
@@ -45,6 +46,7 @@ TEST(WalkerProblemBytes, EveryMemberRoundTripsBitForBit) {
   EXPECT_EQ(back.sim.dt, s.sim.dt);
   EXPECT_EQ(back.sim.scene_interval, s.sim.scene_interval);
   EXPECT_TRUE(back.sim.box_contact_is_fall);
+  EXPECT_TRUE(back.sim.section_samples);
   EXPECT_EQ(back.sim.coulomb_friction, 123.5);
   ASSERT_EQ(back.stages.size(), 2u);
   EXPECT_EQ(back.stages[1].max_steps, 7);
