@@ -74,7 +74,10 @@ EventSections find_events(const DataTable& t, const SectionEvent& e, const std::
     if (!fires(t.at(r, c), t.at(r + 1, c), e)) continue;
     // A crossing at the fraction alpha of the way from row r to r + 1; a switch at row r + 1.
     const double alpha = e.kind == SectionEvent::Kind::crosses ? (e.value - t.at(r, c)) / (t.at(r + 1, c) - t.at(r, c)) : 1.0;
-    auto at = [&](int column) { return t.at(r, column) + alpha * (t.at(r + 1, column) - t.at(r, column)); };
+    // At alpha 1 the sample itself: x + 1 (y - x) can differ from y in the last bit.
+    auto at = [&](int column) {
+      return alpha == 1.0 ? t.at(r + 1, column) : t.at(r, column) + alpha * (t.at(r + 1, column) - t.at(r, column));
+    };
     out.times.push_back(tc >= 0 ? at(tc) : static_cast<double>(r) + alpha);
     std::vector<double> state;
     for (int k : columns) state.push_back(at(k));

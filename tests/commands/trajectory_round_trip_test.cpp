@@ -12,6 +12,7 @@
 #include "commands/analyse_data.hpp"
 #include "commands/simulate.hpp"
 #include "commands_test_support.hpp"
+#include "analysis/trajectory_sections.hpp"
 #include "io/data_table_file.hpp"
 
 namespace {
@@ -21,10 +22,11 @@ using namespace pdw::commands;
 
 const int steps = 100;
 
-fs::path simulated(bool section_rows, const std::string& name) {
+fs::path simulated(bool section_rows, const std::string& name, const std::string& walker = "compass-gait.json",
+                   int walk = steps) {
   SimulateRequest r;
-  r.walker.file = pdw_test::walkers + "compass-gait.json";
-  r.sim.max_steps = steps;
+  r.walker.file = pdw_test::walkers + walker;
+  r.sim.max_steps = walk;
   r.section_rows = section_rows;
   r.out = fs::temp_directory_path() / "pdw_trajectory_round_trip" / name;
   simulate(r);
@@ -49,14 +51,14 @@ TEST(TrajectoryRoundTrip, CompassGaitSectionsFromTrajectoryCsvAreTheModels) {
   const AnalyseDataResult data = analyse_data(d);
   const std::vector<int> in_model = {0, 1, 3, 4};  // of stance_thigh, swing_thigh, swing_knee, and their rates
 
-  // Section k of the file is the walk's section k + 1 (the start is the walk's first), at its time.
+  // Section k of the file is the walk's section k + 1 (the start is the walk's first), bit for bit.
   const auto& sections = data.sections->gait.series.sections;
   ASSERT_EQ(sections.size(), static_cast<std::size_t>(steps));
   for (std::size_t k = 0; k < sections.size(); ++k) {
     for (std::size_t i = 0; i < in_model.size(); ++i)
-      ASSERT_NEAR(sections[k](static_cast<Eigen::Index>(i)), model.at("sections").at(k + 1).at(in_model[i]).get<double>(), 1e-12)
+      ASSERT_EQ(sections[k](static_cast<Eigen::Index>(i)), model.at("sections").at(k + 1).at(in_model[i]).get<double>())
           << "section " << k << ", " << d.columns[i];
-    ASSERT_NEAR(data.sections->gait.series.heel_strike_times[k], model.at("heel_strike_times").at(k + 1).get<double>(), 1e-12);
+    ASSERT_EQ(data.sections->gait.series.heel_strike_times[k], model.at("heel_strike_times").at(k + 1).get<double>());
   }
 
   EXPECT_EQ(data.gait.at("period"), 1);
@@ -77,6 +79,26 @@ TEST(TrajectoryRoundTrip, CompassGaitSectionsFromTrajectoryCsvAreTheModels) {
   ASSERT_TRUE(data.lyapunov.has_value());
   EXPECT_FALSE(data.lyapunov->ok);
   EXPECT_NE(data.lyapunov->failure.find("equally spaced"), std::string::npos) << data.lyapunov->failure;
+}
+
+TEST(TrajectoryRoundTrip, OdeWalkerSectionsFromTrajectoryCsvAreItsWalks) {
+  const auto table = pdw::io::read_data_table(simulated(true, "ode", "slope0.05-push.json", 12));
+  AnalyseRequest m;
+  m.walker.file = pdw_test::walkers + "slope0.05-push.json";
+  m.steps = 12;
+  const nlohmann::json model = analyse(m).gait;
+  std::vector<std::string> columns;
+  for (const auto& c : model.at("section_coordinates")) columns.push_back(c);
+  const auto series = pdw::analysis::sections_from_trajectory(table, pdw::analysis::parse_section_event("heel_strikes switches up"), columns);
+  // The gene walker starts from rest: its walk's first section is its first heel strike, as the file's.
+  ASSERT_EQ(series.sections.size(), model.at("sections").size() - 1);
+  for (std::size_t k = 0; k < series.sections.size(); ++k) {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      ASSERT_EQ(series.sections[k](static_cast<Eigen::Index>(i)), model.at("sections").at(k).at(i).get<double>())
+          << "section " << k << ", " << columns[i];
+    // The row is the state after the impact's own step of 1e-6 dt (sim/simulate.hpp).
+    ASSERT_NEAR(series.heel_strike_times[k], model.at("heel_strike_times").at(k).get<double>(), 1e-8);
+  }
 }
 
 TEST(TrajectoryRoundTrip, WithoutSectionRowsTrajectoryCsvIsAsBefore) {
