@@ -3,6 +3,8 @@
 // Columns (read by name by `pdw plot`):
 //   trajectory.csv  t,hip_x,hip_y,hip_z,hip_vx,hip_vy,hip_vz,hip_angle,hip_rate,knee0,knee0_rate,
 //                   knee1,knee1_rate,thigh0_angle,thigh1_angle,contact0,contact1,energy
+//                   [with --section-rows: ,heel_strikes,stance_thigh,stance_knee,swing_thigh,swing_knee,
+//                   stance_thigh_rate,stance_knee_rate,swing_thigh_rate,swing_knee_rate, and a row at each section]
 //   events.csv      t,kind,leg,step,foot_x,foot_y,foot_z,hip_y
 
 #include <filesystem>
