@@ -36,6 +36,23 @@ std::complex<double> nearest_unit_pair(const std::vector<std::complex<double>>& 
   return best;
 }
 
+// The real multiplier nearest -1 at a branch point (NaN when none is real).
+double real_nearest_minus_one(const OrbitPoint& p) {
+  double best = NAN;
+  for (auto v : eigenvalues(p.jacobian))
+    if (std::abs(v.imag()) <= complex_tolerance && (std::isnan(best) || std::abs(v.real() + 1.0) < std::abs(best + 1.0)))
+      best = v.real();
+  return best;
+}
+
+// Which way from a flip between branch points a and b the multiplier is past -1 (see Bifurcation).
+int past_minus_one_side(const OrbitPoint& a, const OrbitPoint& b) {
+  const bool a_past = real_nearest_minus_one(a) < -1.0, b_past = real_nearest_minus_one(b) < -1.0;
+  if (a_past == b_past || a.slope == b.slope) return 0;
+  const double towards_past = a_past ? a.slope - b.slope : b.slope - a.slope;
+  return towards_past > 0.0 ? 1 : -1;
+}
+
 bool sign_change(double a, double b) { return (a < 0.0) != (b < 0.0); }
 
 using Test = std::function<double(const TestValues&)>;
@@ -58,6 +75,10 @@ class Locator {
           const Eigen::VectorXd& ta, const OrbitPoint& b, const Eigen::VectorXd& tb, Test test, int& strides)
       : family_(family), settings_(settings), a_(a), ta_(ta), test_(std::move(test)), strides_(strides) {
     sigma_b_ = ta.dot(b.y() - a.y());
+    // A trial point corrected further from a than twice the distance to b has left the branch
+    // between them (the hyperplane crossed another branch): it locates nothing.
+    reach_ = 2.0 * (b.y() - a.y()).norm();
+    b_slope_ = b.slope;
     trials_[0.0] = {a, ta, test_(test_values(a, ta))};
     trials_[sigma_b_] = {b, tb, test_(test_values(b, tb))};
   }
@@ -70,6 +91,12 @@ class Locator {
     CorrectorResult c = correct_orbit(family_, a_.period, y_pred, ta_, settings_);
     strides_ += c.strides;
     if (!c.ok) throw LocateFailed(c.failure);
+    if (!((c.point.y() - a_.y()).norm() <= reach_)) {
+      std::ostringstream why;
+      why << "a trial point was corrected to slope " << c.point.slope << ", further from the bracket " << a_.slope
+          << " .. " << b_slope_ << " than twice its length: it left the branch";
+      throw LocateFailed(why.str());
+    }
     Eigen::VectorXd t = branch_tangent(c.point, ta_);
     if (t.size() == 0) throw LocateFailed("singular bordered matrix at a trial point");
     const double value = test_(test_values(c.point, t));
@@ -84,6 +111,7 @@ class Locator {
   Test test_;
   int& strides_;
   double sigma_b_ = 0.0;
+  double b_slope_ = 0.0, reach_ = 0.0;
   std::map<double, Trial> trials_;
 };
 
@@ -115,6 +143,7 @@ Bifurcation locate(const StrideMapFamily& family, const CorrectorSettings& setti
     case BifurcationKind::flip:
       bif.period_after = 2 * k;
       bif.eigenvector = real_eigenvector(best.point.jacobian, -1.0, &bif.multiplier);
+      bif.past_side = past_minus_one_side(seg.points[i], seg.points[i + 1]);
       break;
     case BifurcationKind::fold:
     case BifurcationKind::branch_point:

@@ -31,6 +31,10 @@ struct Bifurcation {
   int period_after = 1;               // flip: 2k; fold, branch point: k; Neimark-Sacker: 0 (no period)
   std::complex<double> multiplier;    // the crossing multiplier at the located point
   Eigen::VectorXd eigenvector;        // flip: its real eigenvector (unit), the new branch's direction
+  // flip: the side on which the crossing multiplier is past -1 (outside the unit circle): +1 at
+  // higher slopes, -1 at lower, 0 when the branch points either side do not say (the sign of
+  // d lambda / d gamma along the branch).  A supercritical flip's period-2k orbit lies there.
+  int past_side = 0;
   OrbitPoint point;                   // the orbit at the located point
   Eigen::VectorXd tangent;            // the branch tangent there
   int branch = -1;                    // index of the branch it lies on (set by the sweep)

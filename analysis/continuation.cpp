@@ -44,7 +44,7 @@ void validate(const ContinuationSettings& s) {
 }
 
 BranchSegment trace_branch(const StrideMapFamily& family, const OrbitPoint& start, const Eigen::VectorXd& tangent,
-                           const ContinuationSettings& settings, const StopRule& stop) {
+                           const ContinuationSettings& settings, const TraceRules& rules) {
   const auto n = start.x.size();
   const int k = start.period;
   BranchSegment seg;
@@ -93,6 +93,9 @@ BranchSegment trace_branch(const StrideMapFamily& family, const OrbitPoint& star
             << " in slope (step " << ds << ")";
         c.ok = false;
         c.failure = why.str();
+      } else if (std::string refused = rules.refuse ? rules.refuse(here, c.point) : std::string(); !refused.empty()) {
+        c.ok = false;
+        c.failure = std::move(refused);
       } else {
         next_tangent = branch_tangent(c.point, t);
         if (next_tangent.size() == 0) {
@@ -116,8 +119,8 @@ BranchSegment trace_branch(const StrideMapFamily& family, const OrbitPoint& star
     const int iterations = c.point.iterations;
     seg.points.push_back(std::move(c.point));
     seg.tangents.push_back(next_tangent);
-    if (stop) {
-      const std::string reason = stop(seg.points.back());
+    if (rules.stop) {
+      const std::string reason = rules.stop(seg.points.back());
       if (!reason.empty()) {
         seg.end = reason;
         return seg;

@@ -38,11 +38,18 @@ struct BranchSegment {
   int strides = 0;                       // single steps simulated
 };
 
-// `stop(point)` may end the segment after a point (e.g. a doubled orbit that merged back into
-// the orbit it was born from); it returns the reason, or an empty string to go on.
+// A rule on a corrected point that returns a reason, or an empty string to go on.
 using StopRule = std::function<std::string(const OrbitPoint&)>;
+// A rule on a corrected point given the point before it: a reason to refuse the step (it is then
+// retaken at half the length, like a failed correction), or an empty string to take it.
+using StepRule = std::function<std::string(const OrbitPoint& from, const OrbitPoint& to)>;
+
+struct TraceRules {
+  StopRule stop;             // ends the segment after a point (a doubled orbit that merged back)
+  StepRule refuse;           // refuses a step that left the branch (a doubled orbit that fell onto its parent)
+};
 
 BranchSegment trace_branch(const StrideMapFamily& family, const OrbitPoint& start, const Eigen::VectorXd& tangent,
-                           const ContinuationSettings& settings, const StopRule& stop = {});
+                           const ContinuationSettings& settings, const TraceRules& rules = {});
 
 }  // namespace pdw::analysis

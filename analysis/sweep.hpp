@@ -6,7 +6,10 @@
 //   2. its bifurcations (bifurcation.hpp), each located to slope_tolerance;
 //   3. at each flip, the period-2k branch it gives birth to, followed the same way (branch
 //      switching along the -1 eigenvector), and so on up to max_period (period 4, then 8);
-//   4. the brute-force diagram (brute_force.hpp): what the free walk settles onto at each slope.
+//   4. the brute-force diagram (brute_force.hpp): what the free walk settles onto at each slope;
+//   5. its agreement with the branches (sweep_agreement.hpp): where the walk settles onto a period
+//      no stable branch has, the orbit is solved for from the walk and continued as a new branch,
+//      and what stays unresolved is reported, never left for the reader to spot.
 // It knows no walker and no files: a family of stride maps in, branches and numbers out.
 
 #include <Eigen/Core>
@@ -18,6 +21,7 @@
 #include "analysis/bifurcation.hpp"
 #include "analysis/brute_force.hpp"
 #include "analysis/continuation.hpp"
+#include "analysis/sweep_agreement.hpp"
 
 namespace pdw::analysis {
 
@@ -57,6 +61,9 @@ struct SweepResult {
   std::vector<Branch> branches;            // the period-1 branch first
   std::vector<Bifurcation> bifurcations;   // by slope
   std::optional<BruteForceDiagram> brute_force;
+  // Where the brute force walks a period no stable branch has, and whether the sweep then found
+  // that orbit from the walk itself (and which branch), or why not.
+  std::vector<Disagreement> disagreements;
   std::vector<std::string> notes;          // what could not be done, and why
   int strides = 0;                         // single steps simulated in all
 };

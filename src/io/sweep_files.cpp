@@ -1,6 +1,8 @@
 #include "io/sweep_files.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "analysis/simplest_walker.hpp"
@@ -35,13 +37,81 @@ json point_json(const analysis::OrbitPoint& p) {
           {"residual", json_number(p.residual)}};
 }
 
-json branch_json(const analysis::Branch& b, std::size_t index) {
+bool point_stable(const analysis::OrbitPoint& p) { return p.multipliers.ok && p.multipliers.stable; }
+
+// The slopes a branch spans, where it turns back in slope, and its stable stretches (runs of
+// consecutive stable points, reaching to the bifurcation located at either end, or the flip a
+// doubled branch was born at), in the order of travel.
+struct BranchShape {
+  double low = 0.0, high = 0.0;
+  std::vector<double> turns;
+  std::vector<std::pair<double, double>> stable;  // (lowest, highest) slope of each run
+};
+
+BranchShape shape_of(const analysis::Branch& b, std::size_t index, const std::vector<analysis::Bifurcation>& bifurcations) {
+  BranchShape s;
+  const auto& p = b.points;
+  // The slope of a bifurcation between points i and i + 1, if one was located there.
+  const auto located = [&](std::size_t i) -> std::optional<double> {
+    for (const auto& f : bifurcations)
+      if (f.branch == static_cast<int>(index) && f.after_point == static_cast<int>(i)) return f.slope;
+    if (i == 0 && b.parent >= 0) return p.front().slope;  // the birth point, at the flip
+    return std::nullopt;
+  };
+  const auto widen = [&](double slope) {
+    s.stable.back().first = std::min(s.stable.back().first, slope);
+    s.stable.back().second = std::max(s.stable.back().second, slope);
+  };
+  if (p.empty()) return s;
+  s.low = s.high = p.front().slope;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.low = std::min(s.low, p[i].slope);
+    s.high = std::max(s.high, p[i].slope);
+    if (i > 0 && i + 1 < p.size() && (p[i].slope - p[i - 1].slope) * (p[i + 1].slope - p[i].slope) < 0.0)
+      s.turns.push_back(p[i].slope);
+    if (!point_stable(p[i])) continue;
+    if (i > 0 && point_stable(p[i - 1])) {
+      widen(p[i].slope);
+    } else {
+      s.stable.emplace_back(p[i].slope, p[i].slope);
+      if (i > 0)
+        if (const auto at = located(i - 1)) widen(*at);
+    }
+    if (i + 1 < p.size() && !point_stable(p[i + 1]))
+      if (const auto at = located(i)) widen(*at);
+  }
+  return s;
+}
+
+std::string slope_text(double v) { return significant_text(v, 6); }
+
+// "period 2, 24 points over slopes 0.0150884 .. 0.0185, stable on 0.0151 .. 0.0176; born at ..."
+std::string branch_description(const analysis::Branch& b, std::size_t index,
+                               const std::vector<analysis::Bifurcation>& bifurcations) {
+  const BranchShape s = shape_of(b, index, bifurcations);
+  std::string text = "period " + std::to_string(b.period) + ", " + std::to_string(b.points.size()) + " points over slopes " +
+                     slope_text(s.low) + " .. " + slope_text(s.high);
+  for (double t : s.turns) text += ", turning back in slope at " + slope_text(t);
+  if (s.stable.empty()) text += ", unstable throughout";
+  for (std::size_t i = 0; i < s.stable.size(); ++i)
+    text += (i ? " and " : ", stable on ") + slope_text(s.stable[i].first) + " .. " + slope_text(s.stable[i].second);
+  return text + "; " + b.origin;
+}
+
+json branch_json(const analysis::Branch& b, std::size_t index, const std::vector<analysis::Bifurcation>& bifurcations) {
   json points = json::array();
   for (const auto& p : b.points) points.push_back(point_json(p));
+  const BranchShape shape = shape_of(b, index, bifurcations);
+  json stable = json::array();
+  for (const auto& [low, high] : shape.stable) stable.push_back({low, high});
   return {{"index", index},
           {sweep_key::period, b.period},
           {"parent", b.parent >= 0 ? json(b.parent) : json(nullptr)},
           {"origin", b.origin},
+          {"description", branch_description(b, index, bifurcations)},
+          {"slope_span", {shape.low, shape.high}},
+          {"turns_at", shape.turns},
+          {"stable_on", std::move(stable)},
           {"ends", b.ends},
           {"strides", b.strides},
           {sweep_key::points, std::move(points)}};
@@ -57,6 +127,24 @@ json bifurcation_json(const analysis::Bifurcation& f) {
           {"branch", f.branch},
           {sweep_key::fixed_point, json_vector(f.point.x)},
           {sweep_key::step_periods, json_numbers(f.point.step_periods)}};
+}
+
+// Every disagreement between the branches and the brute force was resolved.
+bool agrees(const analysis::SweepResult& r) {
+  return std::all_of(r.disagreements.begin(), r.disagreements.end(), [](const auto& d) { return d.resolved(); });
+}
+
+json disagreements_json(const std::vector<analysis::Disagreement>& ds) {
+  json out = json::array();
+  for (const auto& d : ds)
+    out.push_back({{"from", d.from},
+                   {"to", d.to},
+                   {sweep_key::period, d.period},
+                   {sweep_key::samples, d.samples},
+                   {"resolved", d.resolved()},
+                   {"resolved_by", d.resolved() ? json(d.resolved_by) : json(nullptr)},
+                   {"detail", d.detail}});
+  return out;
 }
 
 json brute_force_json(const analysis::BruteForceDiagram& d, const analysis::BruteForceSettings& s) {
@@ -123,10 +211,13 @@ json sweep_json(const analysis::SweepResult& r, const analysis::SweepSettings& s
   j["settings"] = sweep_settings_json(settings);
   j[sweep_key::section_coordinates] = context.coordinates;
   j[sweep_key::branches] = json::array();
-  for (std::size_t i = 0; i < r.branches.size(); ++i) j[sweep_key::branches].push_back(branch_json(r.branches[i], i));
+  for (std::size_t i = 0; i < r.branches.size(); ++i) j[sweep_key::branches].push_back(branch_json(r.branches[i], i, r.bifurcations));
   j[sweep_key::bifurcations] = json::array();
   for (const auto& f : r.bifurcations) j[sweep_key::bifurcations].push_back(bifurcation_json(f));
   j[sweep_key::brute_force] = r.brute_force ? brute_force_json(*r.brute_force, settings.brute) : json(nullptr);
+  // null when there is nothing to compare (no branches or no brute force)
+  j["agrees_with_brute_force"] = r.branches.empty() || !r.brute_force ? json(nullptr) : json(agrees(r));
+  j["disagreements"] = disagreements_json(r.disagreements);
   j["warnings"] = context.warnings;
   j["notes"] = r.notes;
   j["strides"] = r.strides;
@@ -175,21 +266,29 @@ std::string sweep_report(const analysis::SweepResult& r) {
   std::ostringstream out;
   for (std::size_t i = 0; i < r.branches.size(); ++i) {
     const auto& b = r.branches[i];
-    out << "branch " << i << ": period " << b.period << ", " << b.points.size() << " points, slopes "
-        << b.points.front().slope << " .. " << b.points.back().slope << "; " << b.origin << "\n";
+    out << "branch " << i << ": " << branch_description(b, i, r.bifurcations) << "\n";
     for (const auto& e : b.ends) out << "  ends " << e << "\n";
   }
   out << "bifurcations:" << (r.bifurcations.empty() ? " none found" : "") << "\n";
   for (const auto& f : r.bifurcations) {
     char line[200];
-    std::snprintf(line, sizeof line, "  %-14s slope %.10f (bracket %.1e)  period %d -> %s  multiplier %.6f%+.6fi\n",
-                  analysis::to_string(f.kind), f.slope, f.slope_bracket, f.period_before,
-                  f.period_after > 0 ? std::to_string(f.period_after).c_str() : "none", f.multiplier.real(),
-                  f.multiplier.imag());
+    const std::string multiplier = significant_text(f.multiplier.real(), 7) + (f.multiplier.imag() < 0 ? " - " : " + ") +
+                                   significant_text(std::abs(f.multiplier.imag()), 3) + "i";
+    std::snprintf(line, sizeof line, "  %-14s slope %-13s (bracket %.1e)  period %d -> %s  multiplier %s\n",
+                  analysis::to_string(f.kind), significant_text(f.slope, 10).c_str(), f.slope_bracket, f.period_before,
+                  f.period_after > 0 ? std::to_string(f.period_after).c_str() : "none", multiplier.c_str());
     out << line;
   }
   for (const auto& n : r.notes) out << "note: " << n << "\n";
   if (r.brute_force) out << "brute force:" << brute_force_summary(*r.brute_force) << "\n";
+  if (!r.branches.empty() && r.brute_force) {
+    if (r.disagreements.empty()) out << "the branches agree with the brute force: each period it walks (up to the periods followed) is a stable branch there\n";
+    for (const auto& d : r.disagreements)
+      out << (d.resolved() ? "the brute force walked a gait no branch had: " : "DISAGREEMENT: ") << "period " << d.period
+          << " at slopes " << slope_text(d.from) << (d.to > d.from ? " .. " + slope_text(d.to) : std::string())
+          << " (" << d.samples << (d.samples == 1 ? " slope" : " slopes") << ") in the brute force, no stable period-"
+          << d.period << " branch there; " << d.detail << "\n";
+  }
   out << r.strides << " strides simulated\n";
   return out.str();
 }

@@ -224,5 +224,50 @@ TEST(Continuation, MaxPointsBoundsEveryBranch) {
   EXPECT_NE(r.branches[0].ends[1].find("max_points = 7"), std::string::npos);
 }
 
+// The branch followed is the repelling half x = -sqrt(g) of the fold map, while the free walk
+// settles onto the attracting half x = +sqrt(g): the sweep must not print both as if they agreed.
+// It finds the walk's orbit from the walk itself and continues it; with no room for another
+// branch it says why the disagreement stays.
+SweepResult repelling_start(int max_branches) {
+  SweepSettings s = settings(0.01);
+  s.brute_force = true;
+  s.brute.transient_steps = 60;
+  s.brute.kept_steps = 16;
+  s.brute.analysis.periodicity_tolerance = 1e-9;
+  s.max_branches = max_branches;
+  const SweepStart start{0.2, Eigen::Vector2d(-std::sqrt(0.2), -0.2 * std::sqrt(0.2)), Eigen::Vector2d(0.45, 0.0), {}};
+  return sweep_slopes(family(fold_rule), grid(0.1, 0.3, 20), start, s);
+}
+
+TEST(Continuation, ABruteForceGaitNoBranchHasIsFoundFromTheWalk) {
+  const auto r = repelling_start(32);
+  ASSERT_TRUE(r.brute_force);
+  ASSERT_EQ(r.brute_force->samples.size(), 21u);
+  for (const OrbitPoint& p : r.branches[0].points) EXPECT_LT(p.x(0), 0.0);  // the repelling half
+  ASSERT_EQ(r.disagreements.size(), 1u);
+  const Disagreement& d = r.disagreements[0];
+  EXPECT_EQ(d.period, 1);
+  EXPECT_EQ(d.samples, 21);
+  EXPECT_DOUBLE_EQ(d.from, 0.1);
+  EXPECT_DOUBLE_EQ(d.to, 0.3);
+  ASSERT_EQ(d.resolved_by, 1) << d.detail;
+  const Branch& found = r.branches[1];
+  EXPECT_NE(found.origin.find("free walk settled onto"), std::string::npos) << found.origin;
+  for (const OrbitPoint& p : found.points) {
+    EXPECT_NEAR(p.x(0), std::sqrt(p.slope), 1e-9);
+    EXPECT_TRUE(p.multipliers.stable);
+  }
+  for (const AttractorSample& a : r.brute_force->samples) EXPECT_TRUE(stable_at(found, a.slope)) << a.slope;
+}
+
+TEST(Continuation, ADisagreementThatCannotBeResolvedSaysWhy) {
+  const auto r = repelling_start(1);
+  ASSERT_EQ(r.branches.size(), 1u);
+  ASSERT_EQ(r.disagreements.size(), 1u);
+  EXPECT_FALSE(r.disagreements[0].resolved());
+  EXPECT_NE(r.disagreements[0].detail.find("not resolved: max_branches reached"), std::string::npos)
+      << r.disagreements[0].detail;
+}
+
 }  // namespace
 }  // namespace pdw::analysis
