@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/number_text.hpp"
+
 namespace pdw::analysis {
 namespace {
 
@@ -79,7 +81,7 @@ MultiplierEstimate estimate_multipliers(const std::vector<Eigen::VectorXd>& sect
   }
   e.samples = static_cast<int>(count);
   if (e.samples < 2) {
-    e.failure = "fewer than 2 transient steps above the noise floor (" + std::to_string(floor) + ")";
+    e.failure = "fewer than 2 transient steps above the noise floor (" + significant_text(floor, 3) + ")";
     return e;
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(d0, Eigen::ComputeThinU);

@@ -29,6 +29,12 @@ void judge_stability(GaitAnalysis& r) {
     r.stability_known = true;
     r.stable = r.multipliers->stable;
     r.max_floquet_modulus = r.multipliers->max_modulus;
+    // Multipliers that move with the difference step say nothing about stability.
+    if (!r.multipliers_reliable()) {
+      r.stability_known = false;
+      r.stable = false;
+      return;
+    }
   } else if (r.estimated_multipliers.ok) {
     r.stability_known = true;
     r.max_floquet_modulus = r.estimated_multipliers.max_modulus;
@@ -117,6 +123,8 @@ GaitAnalysis analyse_gait(const GaitSeries& series, const StrideMap* map, const 
     if (r.fixed_point->converged) {
       r.multipliers = floquet_multipliers(r.fixed_point->jacobian, settings);
       reference = r.fixed_point->fixed_point;
+      if (settings.check_jacobian && r.fixed_point->jacobian_method == JacobianMethod::finite_differences)
+        r.jacobian_check = check_jacobian(*map, *r.fixed_point, r.orbit_period, settings);
     }
   }
   if (map && settings.probe_roughness && !x.empty()) {

@@ -11,6 +11,7 @@
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
 #include "analysis/gait_series.hpp"
+#include "analysis/jacobian_check.hpp"
 #include "analysis/return_map.hpp"
 #include "analysis/roughness.hpp"
 #include "analysis/settings.hpp"
@@ -37,6 +38,11 @@ struct GaitAnalysis {
   bool near_periodic = false;        // not periodic, but Newton was run at its nearest period
   std::optional<FixedPointResult> fixed_point;
   std::optional<FloquetMultipliers> multipliers;
+  // The finite-difference multipliers checked at a smaller step (present when Newton converged
+  // with a finite-difference Jacobian and settings.check_jacobian).  When not reliable, no
+  // stability is claimed.
+  std::optional<JacobianCheck> jacobian_check;
+  bool multipliers_reliable() const { return !jacobian_check || jacobian_check->reliable; }
   MultiplierEstimate estimated_multipliers;  // least squares on the transient (cross-check)
   double cost_of_transport = 0.0;    // over the steps after the transient (all, if not periodic); NaN if unknown
   double mean_energy_lost_per_step = 0.0;  // same steps; NaN if unknown

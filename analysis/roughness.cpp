@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
+
 namespace pdw::analysis {
 namespace {
 
@@ -52,7 +54,7 @@ RoughnessProbe probe_roughness(const StrideMap& map, const Eigen::VectorXd& x, i
                                const std::vector<double>& steps) {
   if (steps.empty()) throw std::invalid_argument("roughness probe: no steps");
   for (double h : steps)
-    if (!(h > 0)) throw std::invalid_argument("roughness probe: step " + std::to_string(h) + ", expected > 0");
+    if (!(h > 0)) throw std::invalid_argument("roughness probe: step " + message_text(h) + ", expected > 0");
   RoughnessProbe r;
   r.at = x;
   r.k = k;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/number_text.hpp"
+
 namespace pdw::analysis {
 
 struct AnalysisSettings {
@@ -23,6 +25,13 @@ struct AnalysisSettings {
   // A column whose perturbed stride fails (the walker fell or blew up) is retaken with the step
   // divided by 4, up to this many times, before the Jacobian gives up and says why.
   int finite_difference_retries = 2;
+  // The finite-difference multipliers are checked once at the converged fixed point against a
+  // Jacobian at finite_difference_step x jacobian_check_factor (jacobian_check.hpp): they are
+  // reliable when the largest free modulus moves by at most jacobian_check_tolerance and stays
+  // on the same side of 1; otherwise no stability is claimed.
+  bool check_jacobian = true;
+  double jacobian_check_factor = 0.25;
+  double jacobian_check_tolerance = 1e-2;
   int newton_max_iterations = 20;
   double newton_tolerance = 1e-11;       // [section units], |P^k(x) - x|_inf at convergence
   // A walk that does not settle within periodicity_tolerance but whose tail spread at some lag k
@@ -54,7 +63,7 @@ struct AnalysisSettings {
 // Throws std::invalid_argument naming the first bad field, its value and what was expected.
 inline void validate(const AnalysisSettings& s) {
   auto bad = [](const std::string& field, double value, const std::string& expected) {
-    throw std::invalid_argument("analysis settings: " + field + " = " + std::to_string(value) +
+    throw std::invalid_argument("analysis settings: " + field + " = " + message_text(value) +
                                 ", expected " + expected);
   };
   if (s.max_period < 1 || s.max_period > 64) bad("max_period", s.max_period, "1..64");
@@ -63,6 +72,9 @@ inline void validate(const AnalysisSettings& s) {
   if (!(s.transient_tolerance > 0)) bad("transient_tolerance", s.transient_tolerance, "> 0");
   if (!(s.finite_difference_step > 0)) bad("finite_difference_step", s.finite_difference_step, "> 0");
   if (s.finite_difference_retries < 0) bad("finite_difference_retries", s.finite_difference_retries, ">= 0");
+  if (!(s.jacobian_check_factor > 0 && s.jacobian_check_factor < 1))
+    bad("jacobian_check_factor", s.jacobian_check_factor, "in (0, 1)");
+  if (!(s.jacobian_check_tolerance > 0)) bad("jacobian_check_tolerance", s.jacobian_check_tolerance, "> 0");
   if (s.newton_max_iterations < 0) bad("newton_max_iterations", s.newton_max_iterations, ">= 0");
   if (!(s.near_periodic_factor >= 1)) bad("near_periodic_factor", s.near_periodic_factor, ">= 1");
   if (!(s.newton_tolerance > 0)) bad("newton_tolerance", s.newton_tolerance, "> 0");

@@ -40,10 +40,21 @@ void add_period_reasons(const GaitAnalysis& r, std::vector<std::string>& reasons
                       " over the tail");
 }
 
+std::string unreliable_reason(const JacobianCheck& c) {
+  return "multipliers unreliable, no stability verdict: " + c.detail() +
+         (c.failure.empty() ? ": the finite-difference step is too large for the stride map's linear range; analyse with a "
+                              "smaller one"
+                            : "");
+}
+
 void add_stability_reasons(const GaitAnalysis& r, std::vector<std::string>& reasons) {
   if (r.fixed_point && !r.fixed_point->converged)
     reasons.push_back("fixed point not found: " + r.fixed_point->failure);
   if (r.multipliers && !r.multipliers->ok) reasons.push_back("multipliers: " + r.multipliers->failure);
+  if (!r.multipliers_reliable()) {
+    reasons.push_back(unreliable_reason(*r.jacobian_check));
+    return;
+  }
   if (!r.inconsistency.empty()) {
     reasons.push_back("inconsistent, no stability verdict: " + r.inconsistency);
     return;
@@ -86,7 +97,9 @@ void add_orbit_reasons(const GaitAnalysis& r, std::vector<std::string>& reasons)
     return;
   }
   text += "an orbit of period " + k + " exists, |P^" + k + "(x) - x| = " + shown(r.fixed_point->residual);
-  if (r.multipliers && r.multipliers->ok)
+  if (r.multipliers && r.multipliers->ok && !r.multipliers_reliable())
+    text += "; " + unreliable_reason(*r.jacobian_check);
+  else if (r.multipliers && r.multipliers->ok)
     text += ", largest Floquet multiplier modulus " + shown(r.multipliers->max_modulus) +
             (r.multipliers->stable ? " (a stable orbit the walk wanders around)" : " (an unstable orbit)");
   reasons.push_back(text);

@@ -40,6 +40,9 @@ std::string walk_words(const analysis::GaitAnalysis& g) {
          ", spread " + num(spread) + ")";
 }
 
+// Finite-difference multipliers that moved when the step was quartered (analysis/jacobian_check.hpp).
+std::string unreliable(const analysis::GaitAnalysis& g) { return "multipliers unreliable: " + g.jacobian_check->detail(); }
+
 // The ODE verdict at other numerical settings: the same period, an orbit, and the same stability.
 CertificateCheck same_verdict(const std::string& name, const std::string& what, const analysis::GaitAnalysis& nominal,
                               const analysis::GaitAnalysis& other) {
@@ -47,6 +50,7 @@ CertificateCheck same_verdict(const std::string& name, const std::string& what, 
   CertificateCheck c{name, false, what + ": " + walk_words(other)};
   if (orbit_found(other)) c.detail += ", max |λ| " + num(max_multiplier(other)) + (stable ? " (stable)" : " (not stable)");
   else c.detail += ", no orbit";
+  if (!other.multipliers_reliable()) c.detail += " (" + unreliable(other) + ")";
   c.passed = nominal.outcome == analysis::GaitOutcome::periodic && other.outcome == analysis::GaitOutcome::periodic &&
              other.period == nominal.period && orbit_found(other) && stable == nominal_stable;
   if (!c.passed && nominal.outcome == analysis::GaitOutcome::periodic)
@@ -65,6 +69,7 @@ void add_walk_checks(Certificate& c, const std::string& model, const analysis::G
   c.checks.push_back({"orbit", periodic && orbit_found(g), orbit});
   const analysis::PeriodicityVerdict verdict = analysis::judge(g);
   std::string stable = orbit_found(g) ? "max |λ| " + num(max_multiplier(g)) : "no multipliers";
+  if (!g.multipliers_reliable()) stable += " (" + unreliable(g) + ")";
   if (!g.inconsistency.empty()) stable += " (inconsistent: " + g.inconsistency + ")";
   c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
 }
@@ -198,6 +203,7 @@ Certificate certify_walker(const Walker& walker, const CertifySettings& settings
   c.period = ode.period;
   c.transient_steps = ode.transient_steps;
   c.max_multiplier = max_multiplier(ode);
+  c.multipliers_reliable = ode.multipliers_reliable();
 
   add_walk_checks(c, "ODE", ode, settings.steps);
 

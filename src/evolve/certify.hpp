@@ -66,6 +66,7 @@ struct Certificate {
   int period = 0;
   int transient_steps = -1;
   double max_multiplier = std::numeric_limits<double>::quiet_NaN();
+  bool multipliers_reliable = false;  // they agree with a Jacobian at a quarter of the step (and so the "stable" check may pass)
   // The exact model's free walk.
   int exact_period = 0;
   double exact_max_multiplier = std::numeric_limits<double>::quiet_NaN();

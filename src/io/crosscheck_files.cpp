@@ -79,12 +79,7 @@ std::string table_text(double v) {
   std::snprintf(buf, sizeof buf, "%.2e", v);
   return buf;
 }
-std::string table_order(double v) {
-  if (!std::isfinite(v)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string table_order(double v) { return std::isfinite(v) ? significant_text(v, 3) : "-"; }
 
 std::string orders_text(const std::vector<double>& v) {
   std::string s;

@@ -20,8 +20,22 @@ using nlohmann::json;
 namespace key = schema::gait;
 namespace column = schema::return_map;
 
+json jacobian_check_json(const analysis::JacobianCheck& c) {
+  return {{"finite_difference_step", c.step},
+          {"check_step", c.check_step},
+          {"max_modulus", json_number(c.max_modulus)},
+          {"check_max_modulus", json_number(c.check_max_modulus)},
+          {"multiplier_difference", json_number(c.multiplier_difference)},
+          {"jacobian_difference", json_number(c.jacobian_difference)},
+          {"tolerance", c.tolerance},
+          {"reliable", c.reliable},
+          {"strides_simulated", c.strides},
+          {"failure", c.failure.empty() ? json(nullptr) : json(c.failure)}};
+}
+
 void add_fixed_point(json& j, const analysis::GaitAnalysis& r) {
   j[key::fixed_point] = nullptr;
+  j["jacobian_check"] = nullptr;
   j[key::floquet_multipliers] = json::array();
   j["floquet_multiplier_pinned"] = json::array();
   j["newton"] = nullptr;
@@ -37,6 +51,7 @@ void add_fixed_point(json& j, const analysis::GaitAnalysis& r) {
                  {"failure", f.converged ? json(nullptr) : json(f.failure)}};
   if (!f.converged) return;
   j[key::fixed_point] = json_vector(f.fixed_point);
+  if (r.jacobian_check) j["jacobian_check"] = jacobian_check_json(*r.jacobian_check);
   if (r.multipliers && r.multipliers->ok) {
     j[key::floquet_multipliers] = json_complex(r.multipliers->values);
     j["floquet_multiplier_pinned"] = r.multipliers->pinned;
@@ -136,6 +151,8 @@ json gait_json(const analysis::GaitAnalysis& r, const json& source) {
   j["orbit_period"] = r.orbit_period > 0 ? json(r.orbit_period) : json(nullptr);
   j["near_periodic"] = r.near_periodic;
   add_fixed_point(j, r);
+  // null without multipliers; true when exact or checked at a smaller step (jacobian_check)
+  j["multipliers_reliable"] = !(r.multipliers && r.multipliers->ok) ? json(nullptr) : json(r.multipliers_reliable());
   j["inconsistency"] = r.inconsistency.empty() ? json(nullptr) : json(r.inconsistency);
   j["roughness"] = r.roughness ? roughness_json(*r.roughness) : json(nullptr);
   j[key::max_floquet_modulus] = r.stability_known ? json_number(r.max_floquet_modulus) : json(nullptr);

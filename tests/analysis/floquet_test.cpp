@@ -87,5 +87,24 @@ TEST(Floquet, LeastSquaresNeedsATransient) {
   EXPECT_FALSE(e.failure.empty());
 }
 
+// A converged round-foot walker's noise floor is ~5.6e-16: the message gives the floor it used in
+// significant digits (10 x the rounding of the reference, 1e-14 here), never "(0.000000)".
+TEST(Floquet, TheNoiseFloorInTheMessageIsShownInSignificantDigits) {
+  const std::vector<Eigen::VectorXd> x(10, Eigen::Vector2d(1.0, 1.0));
+  const auto e = estimate_multipliers(x, 1, Eigen::Vector2d(1.0, 1.0), 5.6e-16, {});
+  EXPECT_EQ(e.failure, "fewer than 2 transient steps above the noise floor (1e-14)");
+}
+
+TEST(Floquet, SettingsRefusedWithTheirValueInSignificantDigits) {
+  AnalysisSettings s;
+  s.finite_difference_step = -1e-9;
+  try {
+    validate(s);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "analysis settings: finite_difference_step = -1e-09, expected > 0");
+  }
+}
+
 }  // namespace
 }  // namespace pdw::analysis

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "evolve/certify.hpp"
+#include "evolve/walker_analysis.hpp"
 #include "io/walker_file.hpp"
 
 namespace pdw::evolve {
@@ -74,6 +75,26 @@ TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
   EXPECT_FALSE(check(c, "exact_period").passed);
   EXPECT_NE(c.verdict_line().find("not certified: periodic: ODE free walk of 40 steps: not periodic"), std::string::npos)
       << c.verdict_line();
+}
+
+TEST(Certify, MultipliersThatMoveWithTheDifferenceStepAreNotStable) {
+  // slope0.1-push at difference step 0.01: max |λ| 0.97, against 0.49 at 0.0025 and at the
+  // default (docs/analysis.md): the nominal analysis handed in has unreliable multipliers.
+  CertifySettings s;
+  s.steps = 60;
+  const Walker w = shipped("slope0.1-push");
+  analysis::AnalysisSettings coarse = walker_analysis_settings();
+  coarse.finite_difference_step = 0.01;
+  const analysis::GaitAnalysis nominal = analyse_walker(w, s.sim, s.steps, coarse);
+  ASSERT_EQ(nominal.period, 1);
+  const Certificate c = certify_walker(w, s, &nominal);
+  EXPECT_FALSE(c.multipliers_reliable);
+  EXPECT_FALSE(c.certified);
+  EXPECT_FALSE(check(c, "stable").passed);
+  EXPECT_NE(check(c, "stable").detail.find("multipliers unreliable: max |lambda| 0.974 at difference step 0.01, 0.488 at 0.0025"),
+            std::string::npos)
+      << check(c, "stable").detail;
+  EXPECT_EQ(c.first_failure()->name, "stable");
 }
 
 TEST(Certify, SettingsOutOfRangeAreRefusedByName) {

@@ -49,6 +49,37 @@ TEST(GaitAnalysis, GaitJsonHasTheIssuesKeysWithTheirTypes) {
   EXPECT_EQ(j.at("analysis_settings").at("max_period"), 16);
   EXPECT_EQ(j.at("source").at("model"), "simplest");
   EXPECT_EQ(j.at("verdict").at("periodic_and_stable"), true);
+  // The difference Jacobian, checked at a quarter of its step.
+  EXPECT_EQ(j.at("multipliers_reliable"), true);
+  EXPECT_EQ(j.at("jacobian_check").at("finite_difference_step"), 1e-6);
+  EXPECT_EQ(j.at("jacobian_check").at("check_step"), 2.5e-7);
+  EXPECT_LT(j.at("jacobian_check").at("multiplier_difference").get<double>(), 1e-6);
+  EXPECT_EQ(j.at("jacobian_check").at("reliable"), true);
+}
+
+// P(x) = 0.9 x + 20 x^3 differenced at h = 0.1 reads 1.1, at h / 4 0.9125: gait.json says the
+// multipliers are unreliable and claims no stability (max_floquet_modulus null).
+TEST(GaitAnalysis, UnreliableMultipliersAreMarkedAndNoStabilityIsClaimed) {
+  const analysis::StrideMap cubic = [](const Eigen::VectorXd& x) {
+    analysis::StrideOutcome o;
+    o.ok = true;
+    o.next = Eigen::VectorXd::Constant(1, 0.9 * x(0) + 20.0 * x(0) * x(0) * x(0));
+    o.period = 1.0;
+    return o;
+  };
+  analysis::AnalysisSettings settings;
+  settings.finite_difference_step = 0.1;
+  const auto series = analysis::iterate_stride_map(cubic, Eigen::VectorXd::Constant(1, 1e-3), 300, {"x"});
+  const json j = gait_json(analysis::analyse_gait(series, &cubic, settings), nullptr);
+  EXPECT_EQ(j.at("multipliers_reliable"), false);
+  EXPECT_EQ(j.at("jacobian_check").at("reliable"), false);
+  EXPECT_NEAR(j.at("jacobian_check").at("multiplier_difference").get<double>(), 0.1875, 1e-9);
+  EXPECT_NEAR(j.at("floquet_multipliers")[0][0].get<double>(), 1.1, 1e-9);  // reported as computed
+  EXPECT_TRUE(j.at("max_floquet_modulus").is_null());
+  EXPECT_EQ(j.at("stable"), false);
+  EXPECT_TRUE(j.at("stability_from").is_null());
+  const std::string reasons = j.at("verdict").at("reasons").dump();
+  EXPECT_NE(reasons.find("multipliers unreliable, no stability verdict"), std::string::npos) << reasons;
 }
 
 TEST(GaitAnalysis, UnknownNumbersAreNull) {

@@ -103,7 +103,7 @@ TEST(SweepReport, TheTextSaysEachBranchTheFlipAndTheBruteForceRuns) {
   EXPECT_THAT(text, StartsWith("branch 0: period 1, "));
   EXPECT_THAT(text, HasSubstr("\nbranch 1: period 2, "));
   EXPECT_THAT(text, HasSubstr("\nbifurcations:\n  flip "));
-  EXPECT_THAT(text, HasSubstr("period 1 -> 2  multiplier -1.000000+0.000000i\n"));
+  EXPECT_THAT(text, HasSubstr("period 1 -> 2  multiplier -1 + 0i\n"));  // significant digits, not fixed ones
   // 4 kept sections are too few to tell a period: one run of samples over the whole range.
   EXPECT_THAT(text, HasSubstr("\nbrute force:\n  no period <= 16 (chaotic or not settled): -0.1 .. 0.1\n"
                               "  walks at every slope\n"));
