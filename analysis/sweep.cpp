@@ -267,9 +267,12 @@ std::string seed_from_walk(const StrideMapFamily& family, const SweepSettings& s
 // stays unresolved says why.
 void reconcile(const StrideMapFamily& family, const SweepSettings& s, SweepResult& result, BranchFollower& follower) {
   result.disagreements = find_disagreements(result.branches, *result.brute_force, s.max_period);
+  const std::size_t first_new = result.branches.size();
   for (Disagreement& d : result.disagreements) {
     if (covered(result.branches, *result.brute_force, d)) {  // by a branch found for an earlier stretch
-      d.resolved_by = static_cast<int>(result.branches.size()) - 1;
+      for (std::size_t b = first_new; b < result.branches.size() && !d.resolved(); ++b)
+        if (result.branches[b].period == d.period && stable_at(result.branches[b], d.from)) d.resolved_by = static_cast<int>(b);
+      if (!d.resolved()) d.resolved_by = static_cast<int>(first_new);  // covered by several of them together
       d.detail = "covered by branch " + std::to_string(d.resolved_by) + ", found for an earlier stretch";
       continue;
     }

@@ -74,6 +74,24 @@ TEST(AnalyseCommand, AWalkerFileIsTheOdeWalkerUnlessKneedIsAsked) {
   EXPECT_FALSE(kneed.gait.at("source").contains("coordinates_because"));
 }
 
+// The case: slope0.1-push at difference step 0.01 read max |λ| 0.974 and "stable"; the
+// Jacobian at 0.0025 gives 0.488 (as the default step does), so the multipliers are unreliable.
+TEST(AnalyseCommand, ADifferenceStepPastTheLinearRangeGivesUnreliableMultipliersAndNoVerdict) {
+  AnalyseRequest r;
+  r.walker.file = pdw_test::walkers + "slope0.1-push.json";
+  r.steps = 60;
+  r.overrides.fd_step = 0.01;
+  const auto a = analyse(r);
+  EXPECT_EQ(a.gait.at("period"), 1);
+  EXPECT_EQ(a.gait.at("multipliers_reliable"), false);
+  EXPECT_NEAR(a.gait.at("jacobian_check").at("max_modulus").get<double>(), 0.974, 0.001);
+  EXPECT_NEAR(a.gait.at("jacobian_check").at("check_max_modulus").get<double>(), 0.488, 0.001);
+  EXPECT_TRUE(a.gait.at("max_floquet_modulus").is_null());
+  EXPECT_FALSE(a.verdict.periodic_and_stable());
+  EXPECT_NE(a.verdict.explanation().find("multipliers unreliable, no stability verdict"), std::string::npos)
+      << a.verdict.explanation();
+}
+
 TEST(AnalyseCommand, EachFileIsAnalysedByItsOwnModelWithoutAFlag) {
   AnalyseRequest r;
   r.steps = 60;
