@@ -81,7 +81,7 @@ TEST(Certify, MultipliersThatMoveWithTheDifferenceStepAreNotStable) {
   // slope0.1-push at difference step 0.01: max |λ| 0.97, against 0.49 at 0.0025 and at the
   // default (docs/analysis.md): the nominal analysis handed in has unreliable multipliers.
   CertifySettings s;
-  s.steps = 60;
+  s.steps = 40;  // its transient is 17 steps
   const Walker w = shipped("slope0.1-push");
   analysis::AnalysisSettings coarse = walker_analysis_settings();
   coarse.finite_difference_step = 0.01;
