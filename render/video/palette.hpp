@@ -16,9 +16,18 @@ inline constexpr Rgb ground_colour_b{0.45f, 0.55f, 0.35f};
 inline constexpr Rgb leg_colours[2] = {{0.93f, 0.47f, 0.13f},   // leg 0: orange
                                        {0.16f, 0.42f, 0.90f}};  // leg 1: blue
 
+inline constexpr Rgb neutral_colour{0.30f, 0.30f, 0.34f};  // shapes of no leg (hip mass, wheel hub)
+inline constexpr Rgb spoke_colour{0.55f, 0.55f, 0.60f};    // a rimless wheel's spokes, no leg
+
+// Thigh, shank, foot and a leg's point masses are shades of the leg's hue (the masses darkest, so
+// they stand out against their rod); shapes of no leg are greys.
 inline Rgb part_colour(int leg, BodyPart part) {
+  if (leg < 0) return part == BodyPart::spoke ? spoke_colour : neutral_colour;
   const Rgb base = leg_colours[leg == 0 ? 0 : 1];
-  const float k = part == BodyPart::thigh ? 1.0f : part == BodyPart::shank ? 0.85f : 0.65f;
+  const float k = part == BodyPart::thigh || part == BodyPart::spoke ? 1.0f
+                  : part == BodyPart::shank ? 0.85f
+                  : part == BodyPart::foot  ? 0.65f
+                                            : 0.5f;
   return {base[0] * k, base[1] * k, base[2] * k};
 }
 

@@ -12,12 +12,13 @@
 namespace pdw {
 
 enum class ShapeKind { box, sphere };
-enum class BodyPart { thigh, shank, foot };
+// hub, spoke: a rimless wheel's; point_mass: a planar model's lumped mass (core/planar_shapes.hpp).
+enum class BodyPart { thigh, shank, foot, point_mass, hub, spoke };
 
 struct ShapeSnapshot {
   ShapeKind kind = ShapeKind::box;
   BodyPart part = BodyPart::thigh;
-  int leg = 0;                                           // 0 = first swing (back) leg, 1 = front leg
+  int leg = 0;                                           // 0 = first swing (back) leg, 1 = front leg, -1 = none
   Eigen::Vector3d size = Eigen::Vector3d::Zero();        // box: full extents along body x, y, z; sphere: (r, r, r)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();    // centre, world frame
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // body frame -> world frame
