@@ -27,7 +27,7 @@ inline Rgb part_colour(int leg, BodyPart part) {
   const float k = part == BodyPart::thigh || part == BodyPart::spoke ? 1.0f
                   : part == BodyPart::shank ? 0.85f
                   : part == BodyPart::foot  ? 0.65f
-                                            : 0.5f;
+                                            : 0.7f;
   return {base[0] * k, base[1] * k, base[2] * k};
 }
 

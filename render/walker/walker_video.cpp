@@ -9,7 +9,6 @@
 
 #include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
-#include "io/video_tags.hpp"
 #include "render/video/clip_frame.hpp"
 #include "render/video/filmstrip.hpp"
 #include "render/video/frame_renderer.hpp"
@@ -21,11 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-VideoMetadata metadata_for(const std::string& walker_path, const Walker& w, const SimResult& r, const RenderSettings& s,
-                           long frames) {
+VideoMetadata metadata_for(const VideoModel& model, const SimResult& r, const RenderSettings& s, long frames) {
   const std::string encoding = std::to_string(s.width) + "x" + std::to_string(s.height) + " fps " + significant_text(s.fps, 10) + " " +
                                s.preset + " crf " + std::to_string(s.crf) + ", " + std::to_string(frames) + " frames";
-  return {io::video_tags(walker_path, w, r, encoding)};
+  return {model.tags(r, encoding)};
 }
 
 void check_folder_writable(const fs::path& dir, const std::string& option) {
@@ -78,14 +76,14 @@ void check_video_job(const VideoJob& job) {
 }
 
 VideoClips simulate_video(const VideoJob& job) {
-  const Walker& walker = job.walker;
   const RenderSettings& s = job.render;
+  if (!job.model.simulate || !job.model.tags) throw std::invalid_argument("simulate_video: the job has no model");
   const double seconds = job.steps > 0 ? 0.0 : job.seconds;
   VideoClips c;
-  c.result = simulate(walker, video_sim(job));
+  c.result = job.model.simulate(video_sim(job));
   // The video lasts the simulated time asked for, or until the walker stopped walking.
   const double duration = job.steps > 0 ? c.result.sim_time : std::min(seconds, c.result.sim_time);
-  c.clip = scene_clip(c.result, walker.slope, s.fps, duration);
+  c.clip = scene_clip(c.result, job.model.slope, s.fps, duration);
   return c;
 }
 
@@ -96,8 +94,8 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
     SimSettings longer = video_sim(job);
     longer.max_time = 600.0;
     longer.max_steps = 3;
-    const SimResult more = simulate(job.walker, longer);
-    c.strip_clip = scene_clip(more, job.walker.slope, job.render.fps, more.sim_time);
+    const SimResult more = job.model.simulate(longer);
+    c.strip_clip = scene_clip(more, job.model.slope, job.render.fps, more.sim_time);
   }
   // Still no complete step (the walker fell or stalled first): say so before rendering anything.
   try {
@@ -109,7 +107,7 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
 
 void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress) {
   const RenderSettings& s = job.render;
-  render_mp4(clips.clip, s, metadata_for(job.walker_name, job.walker, clips.result, s, long(clips.clip.frames.size())),
+  render_mp4(clips.clip, s, metadata_for(job.model, clips.result, s, long(clips.clip.frames.size())),
              job.mp4, progress);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The pictures of one walker, what `pdw render` and `pdw run` make: the walker simulated with a
-// scene snapshot every 1/fps (src/sim), drawn by render/video as an H.264 MP4 with the walker and
+// The pictures of one walker, what `pdw render` and `pdw run` make: the walker's model simulated
+// with a scene snapshot every 1/fps (VideoModel), drawn by render/video as an H.264 MP4 with the walker and
 // its gait summary in the metadata, as PNG frames, and/or as a filmstrip of one step.  The
 // command line checks the job, then simulates, then writes each output, and says what it did.
 
@@ -8,17 +8,27 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "model/walker.hpp"
 #include "render/video/render_settings.hpp"
 #include "sim/scene_clip.hpp"
 #include "sim/simulate.hpp"
 
 namespace pdw::render {
 
+// What a video shows: a model's walk, simulated with a scene snapshot every
+// settings.scene_interval (SimResult::scenes, frame k at time k × interval), its ground tilted by
+// `slope`, and the metadata its MP4 carries (`render` describes the encoding).  The commands make
+// one per model (commands/video_models.hpp); this file knows none of them.
+struct VideoModel {
+  double slope = 0.0;  // rad
+  std::function<SimResult(const SimSettings&)> simulate;
+  std::function<std::vector<std::pair<std::string, std::string>>(const SimResult&, const std::string& render)> tags;
+};
+
 struct VideoJob {
-  std::string walker_name;   // the walker file, named in the metadata
-  Walker walker;
+  VideoModel model;
   RenderSettings render;
   double seconds = 10.0;     // simulated time shown, or
   int steps = 0;             // simulate until this many heel strikes instead (0 = by seconds)
@@ -39,7 +49,8 @@ struct NoCompleteStep : std::runtime_error {
 };
 
 // Everything that can fail before the simulation: the settings, and that every output can be
-// written (creates the frames folder).  Throws VideoJobError.
+// written (creates the frames folder).  The model may still be empty (`pdw run` checks its job
+// before it has evolved the walker).  Throws VideoJobError.
 void check_video_job(const VideoJob& job);
 
 struct VideoClips {
@@ -49,7 +60,7 @@ struct VideoClips {
   const SceneClip& filmstrip_clip() const { return strip_clip.frames.empty() ? clip : strip_clip; }
 };
 
-// Simulates the job's walker for the video.
+// Simulates the job's model for the video (std::invalid_argument when it has none).
 VideoClips simulate_video(const VideoJob& job);
 // For a filmstrip: checks that the clips hold a complete step to show, continuing the walk to the
 // third heel strike when the video is too short to hold one (strip_clip), and throws

@@ -1,19 +1,22 @@
 // `pdw render WALKER.json --out gait.mp4 [--seconds T | --steps N] [--fps 30] [--size 1280x720]
 //  [--preset veryfast] [--crf 23] [--frames DIR] [--filmstrip FILE.png]`: the walker's video, PNG
-// frames and/or filmstrip; the work is commands::render_walker, this file defines the flags.
+// frames and/or filmstrip, whatever its model (commands/video_models.hpp); the work is
+// commands::render_walker, this file defines the flags.
 #if defined(PDW_HAS_RENDER)
 #include "app/command_registry.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/render.hpp"
+#include "commands/video_models.hpp"
 
 namespace {
 
 void add_render(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Simulate a walker and draw it: MP4 video, PNG frames, filmstrip of a step");
+  auto* cmd = app.add_subcommand("render", "Simulate a walker by its model (genes: ODE; a mechanism: the exact model) and draw it: MP4 video, PNG frames, filmstrip of a step");
   auto a = std::make_shared<pdw::commands::RenderRequest>();
   auto& job = a->job;
-  pdw::app::add_walker_input(*cmd, a->walker, "WALKER", "Walker file (JSON)")->required()->check(CLI::ExistingFile);
+  pdw::app::add_walker_input(*cmd, a->walker, "WALKER",
+                             std::string("Walker file (JSON): ") + pdw::commands::video_models_help)->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", job.mp4, "MP4 file to write (H.264, yuv420p, +faststart)");
   auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::seconds_setting("Simulated time to show"));
   auto* steps = pdw::app::add_setting_flag(*cmd, "--steps", job.steps, pdw::app::steps_setting("Simulate until this many heel strikes instead"));

@@ -2,7 +2,8 @@
 #include "commands/render.hpp"
 
 #include "commands/failure.hpp"
-#include "commands/walker_input.hpp"
+#include "commands/video_models.hpp"
+#include "io/walker_file.hpp"
 #include "core/pixel_size.hpp"
 
 namespace pdw::commands {
@@ -30,9 +31,7 @@ void render_walker(const RenderRequest& r, const VideoOutput& output, const Note
   job.render.overlay = r.overlay;
   try {
     render::check_video_job(job);
-    const io::WalkerFile file = read_walker(r.walker, note);
-    job.walker_name = r.walker.file;
-    job.walker = file.walker;
+    job.model = walker_video_model(r.walker, note);
   } catch (const render::VideoJobError& e) {
     bad_request(e.what());
   } catch (const io::WalkerFileError& e) {

@@ -4,6 +4,7 @@
 
 #include "commands/failure.hpp"
 #include "commands/render.hpp"
+#include "commands/video_models.hpp"
 #include "core/pixel_size.hpp"
 #include "evolve/certify.hpp"
 #include "evolve/walker_analysis.hpp"
@@ -89,8 +90,7 @@ void video(const Job& job, const io::RunResults& results, const std::string& wal
   const bool stepped = results.walk.steps >= 2;
   say_stage(p, 4, stepped ? "render gait.mp4 and filmstrip.png" : "render gait.mp4 (no filmstrip: fewer than 2 steps)");
   render::VideoJob v = job.video;
-  v.walker_name = walker_file;
-  v.walker = results.walker;
+  v.model = ode_walker_video(walker_file, results.walker);
   if (stepped) v.filmstrip = (job.r.out / file::filmstrip_png).string();
   make_video(v, p.video);
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
+#include "io/mechanism_file.hpp"
 
 namespace pdw::io {
 namespace {
@@ -11,13 +12,32 @@ namespace {
 // Ten significant digits: enough to tell walkers apart, short enough to read in a player.
 std::string tag_number(double v) { return significant_text(v, 10); }
 
-}  // namespace
-
-std::vector<std::pair<std::string, std::string>> video_tags(const std::string& walker_path, const Walker& w,
-                                                            const SimResult& r, const std::string& render) {
-  std::vector<std::pair<std::string, std::string>> tags;
+// The tags every walker's video has, around its model's: title, the model's `parameters`, the
+// gait, the encoding, and a comment that says the model as `summary`.
+VideoTags gait_video_tags(const std::string& walker_path, const VideoTags& parameters, const std::string& summary,
+                          const SimResult& r, const std::string& render) {
+  VideoTags tags;
   auto tag = [&](const std::string& k, const std::string& v) { tags.emplace_back(k, v); };
   tag("title", "pdw gait: " + std::filesystem::path(walker_path).filename().string());
+  tags.insert(tags.end(), parameters.begin(), parameters.end());
+  tag("pdw_outcome", std::string(to_string(r.outcome)));
+  tag("pdw_steps", std::to_string(r.steps));
+  tag("pdw_distance", tag_number(r.distance));
+  tag("pdw_sim_time", tag_number(r.sim_time));
+  tag("pdw_render", render);
+  std::ostringstream comment;
+  comment << "pdw walker " << walker_path << ": " << summary << "; gait: " << to_string(r.outcome) << ", " << r.steps
+          << " steps, distance " << tag_number(r.distance) << " in " << tag_number(r.sim_time) << " time units"
+          << (r.reason.empty() ? "" : " (" + r.reason + ")");
+  tag("comment", comment.str());
+  return tags;
+}
+
+}  // namespace
+
+VideoTags video_tags(const std::string& walker_path, const Walker& w, const SimResult& r, const std::string& render) {
+  VideoTags parameters;
+  auto tag = [&](const std::string& k, const std::string& v) { parameters.emplace_back(k, v); };
   std::ostringstream genes;
   const auto values = to_array(w.genes);
   for (std::size_t i = 0; i < gene_count; ++i) {
@@ -28,17 +48,17 @@ std::vector<std::pair<std::string, std::string>> video_tags(const std::string& w
   tag("pdw_gravity", tag_number(w.gravity));
   tag("pdw_initial_push", tag_number(w.options.initial_push));
   tag("pdw_stance_knee_latch", w.options.stance_knee_latch ? "true" : "false");
-  tag("pdw_outcome", std::string(to_string(r.outcome)));
-  tag("pdw_steps", std::to_string(r.steps));
-  tag("pdw_distance", tag_number(r.distance));
-  tag("pdw_sim_time", tag_number(r.sim_time));
-  tag("pdw_render", render);
-  std::ostringstream comment;
-  comment << "pdw walker " << walker_path << ": " << genes.str() << " slope=" << tag_number(w.slope)
-          << "; gait: " << to_string(r.outcome) << ", " << r.steps << " steps, distance " << tag_number(r.distance)
-          << " in " << tag_number(r.sim_time) << " time units" << (r.reason.empty() ? "" : " (" + r.reason + ")");
-  tag("comment", comment.str());
-  return tags;
+  return gait_video_tags(walker_path, parameters, genes.str() + " slope=" + tag_number(w.slope), r, render);
+}
+
+VideoTags mechanism_video_tags(const std::string& walker_path, const kneed::Mechanism& m, const SimResult& r,
+                               const std::string& render) {
+  const std::string mechanism = mechanism_to_json(m).dump();
+  const VideoTags parameters{{"pdw_model", "mechanism"},
+                             {"pdw_mechanism", mechanism},
+                             {"pdw_slope", tag_number(m.slope)},
+                             {"pdw_gravity", tag_number(m.gravity)}};
+  return gait_video_tags(walker_path, parameters, "mechanism " + mechanism + " slope=" + tag_number(m.slope), r, render);
 }
 
 }  // namespace pdw::io
