@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
@@ -20,10 +21,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-VideoMetadata metadata_for(const VideoModel& model, const SimResult& r, const RenderSettings& s, long frames) {
+VideoMetadata metadata_for(const VideoWalk& walk, const RenderSettings& s, long frames) {
   const std::string encoding = std::to_string(s.width) + "x" + std::to_string(s.height) + " fps " + significant_text(s.fps, 10) + " " +
                                s.preset + " crf " + std::to_string(s.crf) + ", " + std::to_string(frames) + " frames";
-  return {model.tags(r, encoding)};
+  return {walk.tags(encoding)};
+}
+
+// The first fps × duration frames of the walk (at least one; frame k shows time k / fps) and its
+// events, on a ground tilted by `slope`.
+SceneClip video_clip(const VideoWalk& walk, double slope, double fps, double duration) {
+  if (walk.frames.empty())
+    throw std::runtime_error("the simulation recorded no frames" + (walk.reason.empty() ? "" : " (" + walk.reason + ")"));
+  SceneClip clip;
+  clip.slope = slope;
+  clip.fps = fps;
+  const auto frames = std::min<std::size_t>(walk.frames.size(), std::size_t(std::floor(duration * fps + 1e-6)));
+  clip.frames.assign(walk.frames.begin(), walk.frames.begin() + long(std::max<std::size_t>(frames, 1)));
+  clip.events = walk.events;
+  return clip;
+}
+
+// The clip holds a whole step: two heel strikes by its last frame.
+bool has_complete_step(const SceneClip& clip) {
+  int heel = 0;
+  for (const auto& e : clip.events)
+    heel += e.kind == GaitEventKind::heel_strike && !clip.frames.empty() && e.time <= clip.frames.back().time;
+  return heel >= 2;
 }
 
 void check_folder_writable(const fs::path& dir, const std::string& option) {
@@ -38,14 +61,13 @@ void write_png(const fs::path& path, const Image& image) {
   io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-// A scene snapshot every 1/fps, for the simulated time asked for (and a frame more) or the steps.
-SimSettings video_sim(const VideoJob& job) {
-  SimSettings sim;
-  const double seconds = job.steps > 0 ? 0.0 : job.seconds;
-  sim.max_time = job.steps > 0 ? 600.0 : seconds + 2.0 / job.render.fps;
-  sim.max_steps = job.steps;
-  sim.scene_interval = 1.0 / job.render.fps;
-  return sim;
+// A frame every 1/fps, for the simulated time asked for (and a frame more) or the steps.
+VideoLimits video_limits(const VideoJob& job) {
+  VideoLimits limits;
+  limits.max_time = job.steps > 0 ? 600.0 : job.seconds + 2.0 / job.render.fps;
+  limits.max_steps = job.steps;
+  limits.frame_interval = 1.0 / job.render.fps;
+  return limits;
 }
 
 }  // namespace
@@ -77,13 +99,13 @@ void check_video_job(const VideoJob& job) {
 
 VideoClips simulate_video(const VideoJob& job) {
   const RenderSettings& s = job.render;
-  if (!job.model.simulate || !job.model.tags) throw std::invalid_argument("simulate_video: the job has no model");
+  if (!job.model.simulate) throw std::invalid_argument("simulate_video: the job has no model");
   const double seconds = job.steps > 0 ? 0.0 : job.seconds;
   VideoClips c;
-  c.result = job.model.simulate(video_sim(job));
+  c.walk = job.model.simulate(video_limits(job));
   // The video lasts the simulated time asked for, or until the walker stopped walking.
-  const double duration = job.steps > 0 ? c.result.sim_time : std::min(seconds, c.result.sim_time);
-  c.clip = scene_clip(c.result, job.model.slope, s.fps, duration);
+  const double duration = job.steps > 0 ? c.walk.time : std::min(seconds, c.walk.time);
+  c.clip = video_clip(c.walk, job.model.slope, s.fps, duration);
   return c;
 }
 
@@ -91,11 +113,11 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
   // The filmstrip shows the video's last complete step; a video too short to hold one gets its
   // filmstrip from a run continued until the third heel strike (so a frame follows the second).
   if (!has_complete_step(c.clip)) {
-    SimSettings longer = video_sim(job);
+    VideoLimits longer = video_limits(job);
     longer.max_time = 600.0;
     longer.max_steps = 3;
-    const SimResult more = job.model.simulate(longer);
-    c.strip_clip = scene_clip(more, job.model.slope, job.render.fps, more.sim_time);
+    const VideoWalk more = job.model.simulate(longer);
+    c.strip_clip = video_clip(more, job.model.slope, job.render.fps, more.time);
   }
   // Still no complete step (the walker fell or stalled first): say so before rendering anything.
   try {
@@ -107,7 +129,7 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
 
 void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress) {
   const RenderSettings& s = job.render;
-  render_mp4(clips.clip, s, metadata_for(job.model, clips.result, s, long(clips.clip.frames.size())),
+  render_mp4(clips.clip, s, metadata_for(clips.walk, s, long(clips.clip.frames.size())),
              job.mp4, progress);
 }
 
@@ -139,9 +161,9 @@ void make_video(const VideoJob& job, const std::function<FrameProgress(const std
   const RenderSettings& s = job.render;
   const auto t0 = std::chrono::steady_clock::now();
   VideoClips clips = simulate_video(job);
-  const SimResult& result = clips.result;
-  err << "simulated " << result.sim_time << " time units: " << to_string(result.outcome) << ", " << result.steps << " steps"
-      << (result.reason.empty() ? "" : " (" + result.reason + ")") << "\n";
+  const VideoWalk& walk = clips.walk;
+  err << "simulated " << walk.time << " time units: " << walk.outcome << ", " << walk.steps << " steps"
+      << (walk.reason.empty() ? "" : " (" + walk.reason + ")") << "\n";
   if (!job.filmstrip.empty()) prepare_filmstrip(job, clips);
   if (!renderer_draws()) err << "warning: this pdw was built without OSMesa; frames are blank\n";
   const auto frames = clips.clip.frames.size();

@@ -12,19 +12,35 @@
 #include <vector>
 
 #include "render/video/render_settings.hpp"
-#include "sim/scene_clip.hpp"
-#include "sim/simulate.hpp"
+#include "core/scene.hpp"
 
 namespace pdw::render {
 
-// What a video shows: a model's walk, simulated with a scene snapshot every
-// settings.scene_interval (SimResult::scenes, frame k at time k × interval), its ground tilted by
-// `slope`, and the metadata its MP4 carries (`render` describes the encoding).  The commands make
-// one per model (commands/video_models.hpp); this file knows none of them.
+// A model's walk as a video shows it.
+struct VideoWalk {
+  std::vector<SceneSnapshot> frames;  // frame k at time k × the frame interval
+  std::vector<GaitEventMark> events;  // heel strikes, knee strikes (the filmstrip marks them)
+  std::string outcome = "walking";    // sim/outcome.hpp's words
+  std::string reason;
+  int steps = 0;                      // heel strikes
+  double time = 0.0;                  // simulated
+  // The MP4's metadata given the encoding (`render`: "960x540 fps 30 veryfast crf 23, 900 frames").
+  std::function<std::vector<std::pair<std::string, std::string>>(const std::string& render)> tags;
+};
+
+// How long to walk (0 = no limit; not both) and how often to draw.
+struct VideoLimits {
+  int max_steps = 0;
+  double max_time = 0.0;
+  double frame_interval = 0.0;
+};
+
+// What a video shows: a model, simulated with a frame every limits.frame_interval, on a ground
+// tilted by `slope`.  The commands make one per model (commands/video_models.hpp); this file knows
+// none of them.
 struct VideoModel {
   double slope = 0.0;  // rad
-  std::function<SimResult(const SimSettings&)> simulate;
-  std::function<std::vector<std::pair<std::string, std::string>>(const SimResult&, const std::string& render)> tags;
+  std::function<VideoWalk(const VideoLimits&)> simulate;
 };
 
 struct VideoJob {
@@ -54,7 +70,7 @@ struct NoCompleteStep : std::runtime_error {
 void check_video_job(const VideoJob& job);
 
 struct VideoClips {
-  SimResult result;      // the simulation shown
+  VideoWalk walk;        // the simulation shown
   SceneClip clip;        // its frames, one per 1/fps
   SceneClip strip_clip;  // the filmstrip's, when the video holds no complete step (else empty)
   const SceneClip& filmstrip_clip() const { return strip_clip.frames.empty() ? clip : strip_clip; }

@@ -5,8 +5,7 @@ add_library(pdw_sim STATIC
   ode/ode_library.cpp
   ode/ode_world.cpp
   ode/walker_bodies.cpp
-  ode/walker_mass.cpp
-  scene_clip.cpp)
+  ode/walker_mass.cpp)
 target_include_directories(pdw_sim PUBLIC ${PDW_SOURCE_ROOT}/src)
 target_link_libraries(pdw_sim PUBLIC pdw_model pdw_core PRIVATE PkgConfig::ODE Threads::Threads)
 # sim/ode/ is ODE inside the library: not part of the installed interface.
