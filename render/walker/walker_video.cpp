@@ -142,7 +142,7 @@ void write_video_frames(const VideoJob& job, const VideoClips& clips, const Fram
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06zu.png", i);
     write_png(fs::path(job.frames_dir) / name, image);
-    progress(long(i + 1), long(clips.clip.frames.size()));
+    if (progress) progress(long(i + 1), long(clips.clip.frames.size()));
   }
 }
 

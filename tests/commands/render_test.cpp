@@ -1,13 +1,20 @@
 // commands::render_walker: the size, camera and outputs checked before the simulation, and a
-// short clip written with its progress and what it wrote reported to the caller.
+// short clip written with its progress and what it wrote reported to the caller.  A mechanism file
+// (the compass gait) drawn by the exact model: its MP4 frame by frame, its frames' times, its
+// filmstrip's ends on the exact model's heel strikes.
 #if defined(PDW_HAS_RENDER)
 #include "commands/render.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
+#include "commands/video_models.hpp"
 #include "commands_test_support.hpp"
+#include "io/mechanism_file.hpp"
+#include "mp4_probe.hpp"
+#include "render/video/filmstrip.hpp"
 #include "shared/test_folder.hpp"
 
 namespace {
@@ -57,6 +64,76 @@ TEST(RenderCommand, SizeCameraAndSettingsAreCheckedBeforeTheWalkerIsRead) {
   const pdw_test::TestFolder dir("pdw-commands-render-bad");
   r.job.mp4 = (dir / "gait.mp4").string();
   EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "/nonexistent/walker.json"));  // then the walker file
+}
+
+TEST(RenderCommand, AMechanismFileIsDrawnByTheExactModelOneFramePerFrameTime) {
+  const pdw_test::TestFolder dir("pdw-commands-render-mechanism");
+  RenderRequest r = clip(dir / "cg.mp4");
+  r.walker.file = pdw_test::walkers + "compass-gait.json";
+  r.job.seconds = 0.5;
+  r.job.frames_dir = (dir / "frames").string();
+  render_walker(r);
+  const auto probe = pdw::render::testing::probe_mp4(dir / "cg.mp4");
+  EXPECT_EQ(probe.codec, "h264");
+  EXPECT_EQ(probe.pix_fmt, "yuv420p");
+  EXPECT_EQ(probe.decoded_frames, 15);  // 30 fps × 0.5
+  EXPECT_EQ(probe.metadata.at("pdw_model"), "mechanism");
+  EXPECT_EQ(probe.metadata.at("pdw_slope"), "0.0525");
+  EXPECT_EQ(probe.metadata.at("pdw_outcome"), "walking");
+  EXPECT_NE(probe.metadata.at("pdw_mechanism").find("\"knees\":\"locked\""), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000014.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000015.png"));
+}
+
+// The compass gait's video walk: a job of `seconds` at 30 fps drawn by the exact model.
+pdw::render::VideoJob compass_gait_job(double seconds) {
+  const std::string file = pdw_test::walkers + "compass-gait.json";
+  pdw::render::VideoJob job;
+  job.model = pdw::commands::mechanism_video(file, pdw::io::kneed_walker(pdw::io::load_kneed_walker_file(file)));
+  job.seconds = seconds;
+  return job;
+}
+
+TEST(RenderCommand, AMechanismsFramesFallOnMultiplesOfTheFrameTimeWithTheStepsSoFar) {
+  const auto clips = pdw::render::simulate_video(compass_gait_job(2.0));
+  ASSERT_EQ(clips.clip.frames.size(), 60u);
+  int heel_strikes = 0;
+  for (const auto& e : clips.clip.events) heel_strikes += e.kind == pdw::GaitEventKind::heel_strike;
+  ASSERT_GE(heel_strikes, 2);  // the compass gait steps in ~0.75 time units
+  std::size_t event = 0;
+  int steps = 0;
+  for (std::size_t k = 0; k < clips.clip.frames.size(); ++k) {
+    const auto& f = clips.clip.frames[k];
+    EXPECT_NEAR(f.time, double(k) / 30.0, 1e-12);
+    for (; event < clips.clip.events.size() && clips.clip.events[event].time <= f.time; ++event)
+      steps += clips.clip.events[event].kind == pdw::GaitEventKind::heel_strike;
+    EXPECT_EQ(f.steps, steps) << "frame " << k;
+  }
+}
+
+TEST(RenderCommand, AMechanismsFilmstripEndsOnTheExactModelsHeelStrikesWithAFootDown) {
+  // Half a second holds no step: the filmstrip comes from the walk continued to its third heel strike.
+  pdw::render::VideoJob job = compass_gait_job(0.5);
+  auto clips = pdw::render::simulate_video(job);
+  pdw::render::prepare_filmstrip(job, clips);
+  ASSERT_FALSE(clips.strip_clip.frames.empty());
+  const auto& strip = clips.filmstrip_clip();
+  const auto tiles = pdw::render::choose_filmstrip_tiles(strip, 6);
+  // The step shown: the last two heel strikes the frames reach.
+  std::vector<double> heel;
+  for (const auto& e : strip.events)
+    if (e.kind == pdw::GaitEventKind::heel_strike && e.time <= strip.frames.back().time) heel.push_back(e.time);
+  ASSERT_GE(heel.size(), 2u);
+  ASSERT_TRUE(tiles.front().heel_strike && tiles.back().heel_strike);
+  EXPECT_LE(std::abs(tiles.front().time - heel[heel.size() - 2]), 0.5 / 30 + 1e-12);
+  EXPECT_LE(std::abs(tiles.back().time - heel.back()), 0.5 / 30 + 1e-12);
+  for (const auto& tile : {tiles.front(), tiles.back()}) {
+    // Both point feet within what half a frame of motion lifts them (the legs swing ~2 rad/s).
+    int feet_down = 0;
+    for (const auto& s : strip.frames[tile.frame].shapes)
+      feet_down += s.part == pdw::BodyPart::foot && std::abs(s.position.z()) < 0.05;
+    EXPECT_EQ(feet_down, 2) << "t = " << tile.time;
+  }
 }
 
 }  // namespace
