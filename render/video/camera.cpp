@@ -1,6 +1,7 @@
 #include "render/video/camera.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -11,10 +12,30 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double radians(double deg) { return deg * kPi / 180.0; }
 
+// The highest point of a shape above the ground (z).
+double shape_top(const ShapeSnapshot& s) {
+  if (s.kind == ShapeKind::sphere) return s.position.z() + s.size.x();
+  double reach = 0.0;
+  for (int j = 0; j < 3; ++j) reach += 0.5 * std::abs(s.rotation(2, j)) * s.size(j);
+  return s.position.z() + reach;
+}
+
 }  // namespace
 
 Eigen::Vector3d picture_up(double slope) { return {0.0, -std::sin(slope), std::cos(slope)}; }
 Eigen::Vector3d picture_right(double slope) { return {0.0, std::cos(slope), std::sin(slope)}; }
+
+double figure_height(const SceneClip& clip) {
+  if (clip.frames.empty()) throw std::invalid_argument("figure_height: the clip has no frames");
+  const SceneSnapshot& first = clip.frames.front();
+  // Above the visible part of the picture a figure would be cut: 1.3 hip heights leaves a margin
+  // under the top of the default view (look-at at half the height, 35° field at 3.2 heights).
+  constexpr double reach = 1.3;
+  double top = 0.0;
+  for (const auto& shape : first.shapes) top = std::max(top, shape_top(shape));
+  const double hip = first.hip.z() > 1e-6 ? first.hip.z() : 1.0;
+  return top > reach * hip ? top / reach : hip;
+}
 
 Camera camera_for_frame(const SceneClip& clip, std::size_t index, const CameraSettings& s) {
   if (clip.frames.empty()) throw std::invalid_argument("camera_for_frame: the clip has no frames");
@@ -22,8 +43,7 @@ Camera camera_for_frame(const SceneClip& clip, std::size_t index, const CameraSe
     throw std::invalid_argument("camera_for_frame: frame " + std::to_string(index) + " of a clip of " +
                                 std::to_string(clip.frames.size()));
   const Eigen::Vector3d hip0 = clip.frames.front().hip;
-  // The starting hip height sizes everything, so small and large walkers fill the picture alike.
-  const double height = hip0.z() > 1e-6 ? hip0.z() : 1.0;
+  const double height = figure_height(clip);
   double y = clip.frames[index].hip.y();
   if (s.mode == CameraMode::fixed)
     y = std::isnan(s.fixed_y) ? 0.5 * (hip0.y() + clip.frames.back().hip.y()) : s.fixed_y;

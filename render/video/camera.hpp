@@ -21,13 +21,19 @@ struct Camera {
   double fov_y = 0.6;        // rad
   double near_plane = 0.05;
   double far_plane = 500.0;
-  double scale = 1.0;        // the starting hip height: sizes the ground, shadow lift and fog
+  double scale = 1.0;        // figure_height: sizes the ground, shadow lift and fog
 };
 
 // The true vertical in the world frame for a slope (rad).
 Eigen::Vector3d picture_up(double slope);
 // The picture's horizontal pointing right (down the slope).
 Eigen::Vector3d picture_right(double slope);
+
+// The height that sizes a clip's picture (camera distance, look-at point, ground stripes): the
+// starting hip height, so small and large walkers fill the picture alike; or, for a figure that
+// reaches above 1.3 times its hip (a rimless wheel's spokes over its hub), its first frame's top
+// over 1.3, so the whole figure stays in the picture.  1 when the hip starts on the ground.
+double figure_height(const SceneClip& clip);
 
 // The camera for frame `index` of `clip` (throws std::invalid_argument on an empty clip or a bad index).
 Camera camera_for_frame(const SceneClip& clip, std::size_t index, const CameraSettings& settings);

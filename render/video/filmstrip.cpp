@@ -85,8 +85,7 @@ Image render_filmstrip(const SceneClip& clip, const RenderSettings& settings, co
   tile_settings.camera.fixed_y = 0.5 * (clip.frames[tiles.front().frame].hip.y() + clip.frames[tiles.back().frame].hip.y());
   if (tile_settings.camera.distance <= 0) {
     // The strip's tiles are narrow: stand back far enough for a whole step's stride to fit.
-    const double h = clip.frames.front().hip.z() > 1e-6 ? clip.frames.front().hip.z() : 1.0;
-    tile_settings.camera.distance = 4.4 * h;
+    tile_settings.camera.distance = 4.4 * figure_height(clip);
   }
   auto renderer = make_frame_renderer(strip.tile_width, strip.tile_height, tile_settings);
 

@@ -51,6 +51,23 @@ TEST(Camera, FollowingCameraKeepsTheHipInTheMiddleColumn) {
   }
 }
 
+TEST(Camera, AWalkerIsSizedByItsHipAndATallerFigureByItsTop) {
+  // The fake walker's hip tops it: its starting hip height sizes the picture.
+  SceneClip clip = testing::fake_clip(30, 30.0, 0.1);
+  EXPECT_EQ(figure_height(clip), clip.frames.front().hip.z());
+  // A rod standing 1 up from a hub at 0.9 (a wheel's top spoke) reaches 1.9 + its half thickness.
+  ShapeSnapshot spoke;
+  spoke.size = {0.04, 0.04, 1.0};
+  spoke.position = {0.0, clip.frames.front().hip.y(), 1.4};
+  SceneClip wheel = clip;
+  wheel.frames.front().hip.z() = 0.9;
+  wheel.frames.front().shapes = {spoke};
+  EXPECT_NEAR(figure_height(wheel), 1.9 / 1.3, 1e-15);
+  // and the whole spoke is in the picture, its top below the picture's top edge.
+  const Eigen::Vector2d top = project_to_pixel(camera_for_frame(wheel, 0, {}), 640, 360, {0.0, spoke.position.y(), 1.9});
+  EXPECT_GT(top.y(), 0.0);
+}
+
 TEST(Camera, RejectsAnEmptyClipAndABadIndex) {
   SceneClip empty;
   EXPECT_THROW(camera_for_frame(empty, 0, {}), std::invalid_argument);
