@@ -7,7 +7,7 @@
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/render.hpp"
-#include "commands/video_models.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -16,7 +16,8 @@ void add_render(CLI::App& app) {
   auto a = std::make_shared<pdw::commands::RenderRequest>();
   auto& job = a->job;
   pdw::app::add_walker_input(*cmd, a->walker, "WALKER",
-                             std::string("Walker file (JSON): ") + pdw::commands::video_models_help)->required()->check(CLI::ExistingFile);
+                             "Walker file (JSON) of any model drawn from its trajectory: " + pdw::models::models_help() +
+                                 " (the simplest walker records no trajectory between its heel strikes: it is not drawn)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", job.mp4, "MP4 file to write (H.264, yuv420p, +faststart)");
   auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::seconds_setting("Simulated time to show"));
   auto* steps = pdw::app::add_setting_flag(*cmd, "--steps", job.steps, pdw::app::steps_setting("Simulate until this many heel strikes instead"));

@@ -1,7 +1,7 @@
 #pragma once
-// `pdw render` as a function: a walker file simulated by its model (commands/video_models.hpp: a
-// gene walker in ODE, a mechanism in the exact model) and drawn (render::make_video): an MP4, PNG
-// frames and/or a filmstrip of one step.  Everything that can fail is checked before the
+// `pdw render` as a function: a walker file of any model simulated by that model
+// (commands/video_models.hpp) and drawn (render::make_video): an MP4, PNG frames and/or a
+// filmstrip of one step.  Everything that can fail is checked before the
 // simulation starts.  Only in a pdw built with video (PDW_HAS_RENDER).
 #if defined(PDW_HAS_RENDER)
 

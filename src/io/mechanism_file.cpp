@@ -114,11 +114,6 @@ const char* knees_text(const kneed::Mechanism& m) {
 
 }  // namespace
 
-bool describes_mechanism(const std::filesystem::path& path) {
-  const json doc = walker_json::parse_document(walker_json::read_text(path), path.string());
-  return doc.is_object() && doc.contains("mechanism");
-}
-
 json mechanism_to_json(const kneed::Mechanism& m) {
   auto segment = [](const kneed::Segment& s) {
     return json{{"length", s.length}, {"mass", s.mass}, {"com_along", s.com_along}, {"com_across", s.com_across},

@@ -48,10 +48,6 @@ struct KneedWalkerFile {
 KneedWalkerFile parse_kneed_walker(const std::string& text, const std::string& source, bool allow_out_of_range = false);
 KneedWalkerFile load_kneed_walker_file(const std::filesystem::path& path, bool allow_out_of_range = false);
 
-// The file describes a mechanism (a top-level "mechanism" object), not genes: the walker only the
-// exact model simulates.  Throws WalkerFileError for a file that cannot be read or is not JSON.
-bool describes_mechanism(const std::filesystem::path& path);
-
 // The exact model's walker the file describes, with its settings (ignore_mid_stance_scuff).
 evolve::KneedWalker kneed_walker(const KneedWalkerFile& file);
 

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
-#include "io/mechanism_file.hpp"
 
 namespace pdw::io {
 namespace {
@@ -15,19 +14,19 @@ std::string tag_number(double v) { return significant_text(v, 10); }
 // The tags every walker's video has, around its model's: title, the model's `parameters`, the
 // gait, the encoding, and a comment that says the model as `summary`.
 VideoTags gait_video_tags(const std::string& walker_path, const VideoTags& parameters, const std::string& summary,
-                          const SimResult& r, const std::string& render) {
+                          const VideoGait& r, const std::string& render) {
   VideoTags tags;
   auto tag = [&](const std::string& k, const std::string& v) { tags.emplace_back(k, v); };
   tag("title", "pdw gait: " + std::filesystem::path(walker_path).filename().string());
   tags.insert(tags.end(), parameters.begin(), parameters.end());
-  tag("pdw_outcome", std::string(to_string(r.outcome)));
+  tag("pdw_outcome", r.outcome);
   tag("pdw_steps", std::to_string(r.steps));
   tag("pdw_distance", tag_number(r.distance));
-  tag("pdw_sim_time", tag_number(r.sim_time));
+  tag("pdw_sim_time", tag_number(r.time));
   tag("pdw_render", render);
   std::ostringstream comment;
-  comment << "pdw walker " << walker_path << ": " << summary << "; gait: " << to_string(r.outcome) << ", " << r.steps
-          << " steps, distance " << tag_number(r.distance) << " in " << tag_number(r.sim_time) << " time units"
+  comment << "pdw walker " << walker_path << ": " << summary << "; gait: " << r.outcome << ", " << r.steps
+          << " steps, distance " << tag_number(r.distance) << " in " << tag_number(r.time) << " time units"
           << (r.reason.empty() ? "" : " (" + r.reason + ")");
   tag("comment", comment.str());
   return tags;
@@ -48,17 +47,20 @@ VideoTags video_tags(const std::string& walker_path, const Walker& w, const SimR
   tag("pdw_gravity", tag_number(w.gravity));
   tag("pdw_initial_push", tag_number(w.options.initial_push));
   tag("pdw_stance_knee_latch", w.options.stance_knee_latch ? "true" : "false");
-  return gait_video_tags(walker_path, parameters, genes.str() + " slope=" + tag_number(w.slope), r, render);
+  const VideoGait gait{std::string(to_string(r.outcome)), r.reason, r.steps, r.distance, r.sim_time};
+  return gait_video_tags(walker_path, parameters, genes.str() + " slope=" + tag_number(w.slope), gait, render);
 }
 
-VideoTags mechanism_video_tags(const std::string& walker_path, const kneed::Mechanism& m, const SimResult& r,
-                               const std::string& render) {
-  const std::string mechanism = mechanism_to_json(m).dump();
-  const VideoTags parameters{{"pdw_model", "mechanism"},
-                             {"pdw_mechanism", mechanism},
-                             {"pdw_slope", tag_number(m.slope)},
-                             {"pdw_gravity", tag_number(m.gravity)}};
-  return gait_video_tags(walker_path, parameters, "mechanism " + mechanism + " slope=" + tag_number(m.slope), r, render);
+VideoTags model_video_tags(const std::string& walker_path, const std::string& model, const VideoTags& parameters,
+                           const std::string& walker_json, const VideoGait& gait, const std::string& render) {
+  VideoTags tags{{"pdw_model", model}};
+  std::string summary = model;
+  for (const auto& [name, value] : parameters) {
+    tags.emplace_back("pdw_" + name, value);
+    summary += " " + name + "=" + value;
+  }
+  tags.emplace_back("pdw_walker", walker_json);
+  return gait_video_tags(walker_path, tags, summary, gait, render);
 }
 
 }  // namespace pdw::io

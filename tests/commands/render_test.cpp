@@ -12,7 +12,6 @@
 
 #include "commands/video_models.hpp"
 #include "commands_test_support.hpp"
-#include "io/mechanism_file.hpp"
 #include "mp4_probe.hpp"
 #include "render/video/filmstrip.hpp"
 #include "shared/test_folder.hpp"
@@ -79,8 +78,9 @@ TEST(RenderCommand, AMechanismFileIsDrawnByTheExactModelOneFramePerFrameTime) {
   EXPECT_EQ(probe.decoded_frames, 15);  // 30 fps × 0.5
   EXPECT_EQ(probe.metadata.at("pdw_model"), "mechanism");
   EXPECT_EQ(probe.metadata.at("pdw_slope"), "0.0525");
+  EXPECT_EQ(probe.metadata.at("pdw_mechanism.hip_mass"), "10");
   EXPECT_EQ(probe.metadata.at("pdw_outcome"), "walking");
-  EXPECT_NE(probe.metadata.at("pdw_mechanism").find("\"knees\":\"locked\""), std::string::npos);
+  EXPECT_NE(probe.metadata.at("pdw_walker").find("\"knees\":\"locked\""), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000014.png"));
   EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000015.png"));
 }
@@ -89,7 +89,7 @@ TEST(RenderCommand, AMechanismFileIsDrawnByTheExactModelOneFramePerFrameTime) {
 pdw::render::VideoJob compass_gait_job(double seconds) {
   const std::string file = pdw_test::walkers + "compass-gait.json";
   pdw::render::VideoJob job;
-  job.model = pdw::commands::mechanism_video(file, pdw::io::kneed_walker(pdw::io::load_kneed_walker_file(file)));
+  job.model = pdw::commands::walker_video_model({file, false}, {});
   job.seconds = seconds;
   return job;
 }
