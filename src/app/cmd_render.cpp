@@ -12,12 +12,14 @@
 namespace {
 
 void add_render(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Simulate a walker by its model (genes: ODE; a mechanism: the exact model) and draw it: MP4 video, PNG frames, filmstrip of a step");
+  auto* cmd = app.add_subcommand("render", "Simulate a walker of any model and draw it from its trajectory: MP4 video, PNG frames, filmstrip of a step");
   auto a = std::make_shared<pdw::commands::RenderRequest>();
   auto& job = a->job;
   pdw::app::add_walker_input(*cmd, a->walker, "WALKER",
                              "Walker file (JSON) of any model drawn from its trajectory: " + pdw::models::models_help() +
                                  " (the simplest walker records no trajectory between its heel strikes: it is not drawn)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--model", a->model, "A gene walker's model: ode (the ODE walker, default) or kneed (the exact model)")
+      ->check(CLI::IsMember({"ode", "kneed"}));
   cmd->add_option("--out", job.mp4, "MP4 file to write (H.264, yuv420p, +faststart)");
   auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::seconds_setting("Simulated time to show"));
   auto* steps = pdw::app::add_setting_flag(*cmd, "--steps", job.steps, pdw::app::steps_setting("Simulate until this many heel strikes instead"));

@@ -31,7 +31,7 @@ void render_walker(const RenderRequest& r, const VideoOutput& output, const Note
   job.render.overlay = r.overlay;
   try {
     render::check_video_job(job);
-    job.model = walker_video_model(r.walker, note);
+    job.model = walker_video_model(r.walker, r.model, note);
   } catch (const render::VideoJobError& e) {
     bad_request(e.what());
   } catch (const io::WalkerFileError& e) {

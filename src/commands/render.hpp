@@ -15,6 +15,7 @@ namespace pdw::commands {
 
 struct RenderRequest {
   WalkerInput walker;
+  std::string model;              // --model: "ode" (default) or "kneed" for a gene walker; empty = the file's own
   std::string size = "1280x720";  // WIDTHxHEIGHT
   std::string camera = "follow";  // follow (moves with the hip) or fixed
   bool shadow = true, overlay = true;

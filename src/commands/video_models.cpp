@@ -63,8 +63,9 @@ render::VideoModel model_video(const std::string& walker_path, std::shared_ptr<c
           }};
 }
 
-render::VideoModel walker_video_model(const WalkerInput& input, const Note& note) {
+render::VideoModel walker_video_model(const WalkerInput& input, const std::string& model_flag, const Note& note) {
   models::OpenOptions options;
+  options.model = model_flag;
   options.allow_out_of_range = input.allow_out_of_range;
   std::shared_ptr<const models::Model> model = models::open_walker_file(input.file, options);
   for (const auto& w : model->warnings()) say(note, "warning: " + w);

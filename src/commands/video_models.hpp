@@ -23,9 +23,10 @@ render::VideoModel ode_walker_video(const std::string& walker_path, const Walker
 // parameters and walker echo).
 render::VideoModel model_video(const std::string& walker_path, std::shared_ptr<const models::Model> model);
 
-// The walker file's model (a gene walker: the ODE walker), its warnings said as notes.  Throws
-// io::WalkerFileError for a bad file.
-render::VideoModel walker_video_model(const WalkerInput& walker, const Note& note);
+// The walker file's model, its warnings said as notes.  `model` picks a gene walker's ("ode", the
+// default, or "kneed", the exact model); empty = the file's own.  Throws io::WalkerFileError for a
+// bad file or a --model the file does not have.
+render::VideoModel walker_video_model(const WalkerInput& walker, const std::string& model, const Note& note);
 
 }  // namespace pdw::commands
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -89,7 +90,7 @@ TEST(RenderCommand, AMechanismFileIsDrawnByTheExactModelOneFramePerFrameTime) {
 pdw::render::VideoJob compass_gait_job(double seconds) {
   const std::string file = pdw_test::walkers + "compass-gait.json";
   pdw::render::VideoJob job;
-  job.model = pdw::commands::walker_video_model({file, false}, {});
+  job.model = pdw::commands::walker_video_model({file, false}, "", {});
   job.seconds = seconds;
   return job;
 }
@@ -134,6 +135,66 @@ TEST(RenderCommand, AMechanismsFilmstripEndsOnTheExactModelsHeelStrikesWithAFoot
       feet_down += s.part == pdw::BodyPart::foot && std::abs(s.position.z()) < 0.05;
     EXPECT_EQ(feet_down, 2) << "t = " << tile.time;
   }
+}
+
+// A model's video walk of `seconds` at 30 fps, the walker file opened by the registry.
+pdw::render::VideoClips video_of(const std::string& walker, double seconds, const std::string& model = "") {
+  pdw::render::VideoJob job;
+  job.model = pdw::commands::walker_video_model({pdw_test::walkers + walker, false}, model, {});
+  job.seconds = seconds;
+  auto clips = pdw::render::simulate_video(job);
+  pdw::render::prepare_filmstrip(job, clips);
+  return clips;
+}
+
+TEST(RenderCommand, TheKneedWalkersFilmstripMarksItsSwingKneesFirstStrike) {
+  const auto clips = video_of("hsu-chen-kneed.json", 2.0);
+  const auto tiles = pdw::render::choose_filmstrip_tiles(clips.filmstrip_clip(), 8);
+  ASSERT_TRUE(tiles.front().heel_strike && tiles.back().heel_strike);
+  const auto& events = clips.filmstrip_clip().events;
+  // The step's swing leg is the one whose heel strike ends it; its first knee strike in the step.
+  int swing = -1;
+  double knee = -1;
+  for (const auto& e : events)
+    if (e.kind == pdw::GaitEventKind::heel_strike && std::abs(e.time - tiles.back().time) <= 0.5 / 30) swing = e.leg;
+  for (const auto& e : events)
+    if (e.kind == pdw::GaitEventKind::knee_strike && e.leg == swing && e.time > tiles.front().time && knee < 0) knee = e.time;
+  ASSERT_GE(swing, 0);
+  ASSERT_GT(knee, 0) << "the kneed walker's swing knee strikes in every step";
+  int marked = 0;
+  for (const auto& t : tiles)
+    if (t.knee_strike) {
+      ++marked;
+      EXPECT_LE(std::abs(t.time - knee), 0.5 / 30 + 1e-12);
+    }
+  EXPECT_EQ(marked, 1);
+}
+
+TEST(RenderCommand, TheRimlessWheelIsDrawnFromItsTrajectoryItsStripOnSpokeStrikes) {
+  const auto clips = video_of("rimless-wheel.json", 1.0);
+  ASSERT_EQ(clips.clip.frames.size(), 30u);
+  EXPECT_EQ(clips.walk.outcome, "walking");
+  EXPECT_EQ(clips.clip.frames.front().shapes.size(), 9u);  // 8 spokes and the hub
+  const auto tags = clips.walk.tags("test");
+  EXPECT_NE(std::find(tags.begin(), tags.end(), std::pair<std::string, std::string>{"pdw_model", "rimless_wheel"}), tags.end());
+  EXPECT_NE(std::find(tags.begin(), tags.end(), std::pair<std::string, std::string>{"pdw_spokes", "8"}), tags.end());
+  const auto tiles = pdw::render::choose_filmstrip_tiles(clips.filmstrip_clip(), 6);
+  EXPECT_TRUE(tiles.front().heel_strike && tiles.back().heel_strike);
+}
+
+TEST(RenderCommand, ModelPicksAGeneWalkersExactModelAndNothingElse) {
+  // --model kneed draws the gene walker as the exact model does: rods and point masses.
+  const auto kneed = video_of("slope0.05-push.json", 0.2, "kneed");
+  int masses = 0;
+  for (const auto& s : kneed.clip.frames.front().shapes) masses += s.part == pdw::BodyPart::point_mass;
+  EXPECT_GT(masses, 0);
+  const auto ode = video_of("slope0.05-push.json", 0.2);
+  for (const auto& s : ode.clip.frames.front().shapes) EXPECT_NE(s.part, pdw::BodyPart::point_mass);
+  // A mechanism file has one model.
+  RenderRequest r = clip("/tmp/unused.mp4");
+  r.walker.file = pdw_test::walkers + "compass-gait.json";
+  r.model = "ode";
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "which has one model"));
 }
 
 }  // namespace
