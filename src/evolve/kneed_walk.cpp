@@ -2,9 +2,6 @@
 
 #include <cmath>
 
-#include <stdexcept>
-
-#include "kneed/scene_clip.hpp"
 #include "kneed/stride_map.hpp"
 
 namespace pdw::evolve {
@@ -44,17 +41,11 @@ SimResult simulate_kneed(const KneedWalker& walker, const SimSettings& settings)
   const kneed::Model model(walker.mechanism);
   // The start's state for the hip's start (and |ΔZ| measured from it).
   const kneed::WalkSample first = kneed::sample_of(model, walker.start.state);
-  const double interval = settings.sample_interval, scenes = settings.scene_interval;
-  // The walk is sampled at one interval, so scenes and samples must share it.
-  if (scenes > 0 && interval > 0 && scenes != interval)
-    throw std::invalid_argument("the exact model records scene snapshots and samples at one interval: scene_interval " +
-                                std::to_string(scenes) + " differs from sample_interval " + std::to_string(interval));
-  // Dense samples for the hip statistics when none are asked for: every 0.01 time units (or every scene).
-  const double walk_interval = interval > 0 ? interval : scenes > 0 ? scenes : 0.01;
+  const double interval = settings.sample_interval;
+  // Dense samples for the hip statistics when none are asked for: every 0.01 time units.
   const kneed::WalkTrajectory w = kneed::simulate_walk(model, walker.settings, walker.start, settings.max_steps,
-                                                       settings.max_time, walk_interval);
+                                                       settings.max_time, interval > 0 ? interval : 0.01);
   SimResult r;
-  if (scenes > 0) r.scenes = kneed::scene_snapshots(walker.mechanism, w);
   r.outcome = outcome_of(w.end);
   r.reason = w.end == kneed::StrideEnd::heel_strike ? w.reason : std::string(kneed::to_string(w.end)) + ": " + w.reason;
   r.steps = w.steps;

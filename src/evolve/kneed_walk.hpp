@@ -18,9 +18,7 @@ struct KneedWalker {
 
 // A simulation of the exact model: outcome (a failed stride is `fell`, or `stalled` when it timed
 // out, `blew_up` when its state did; the reason names the exact model's outcome), heel strikes,
-// samples every settings.sample_interval, events (heel strikes, knee strikes, toe-offs), and scene
-// snapshots every settings.scene_interval (kneed/scene_clip.hpp; throws std::invalid_argument when
-// both intervals are set and differ, since the walk is sampled at one).
+// samples every settings.sample_interval, events (heel strikes, knee strikes, toe-offs).
 SimResult simulate_kneed(const KneedWalker& walker, const SimSettings& settings);
 
 // The free walk and the section stride map, plain and differentiated (exact Jacobian).
