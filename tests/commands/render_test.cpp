@@ -95,7 +95,7 @@ pdw::render::VideoJob compass_gait_job(double seconds) {
   return job;
 }
 
-TEST(RenderCommand, AMechanismsFramesFallOnMultiplesOfTheFrameTimeWithTheStepsSoFar) {
+TEST(RenderCommand, AMechanismsFramesFallOnMultiplesOfTheFrameTimeWithItsMassesAndTheStepsSoFar) {
   const auto clips = pdw::render::simulate_video(compass_gait_job(2.0));
   ASSERT_EQ(clips.clip.frames.size(), 60u);
   int heel_strikes = 0;
@@ -105,6 +105,12 @@ TEST(RenderCommand, AMechanismsFramesFallOnMultiplesOfTheFrameTimeWithTheStepsSo
   int steps = 0;
   for (std::size_t k = 0; k < clips.clip.frames.size(); ++k) {
     const auto& f = clips.clip.frames[k];
+    // The compass gait's three point masses (the hip's 10, each leg's 5) as spheres sized by mass.
+    std::vector<double> radii;
+    for (const auto& s : f.shapes)
+      if (s.part == pdw::BodyPart::point_mass) radii.push_back(s.size.x());
+    ASSERT_EQ(radii.size(), 3u) << "frame " << k;
+    EXPECT_NEAR(radii[0] / radii.back(), std::cbrt(0.5), 1e-12);  // a leg's mass, then the hip's
     EXPECT_NEAR(f.time, double(k) / 30.0, 1e-12);
     for (; event < clips.clip.events.size() && clips.clip.events[event].time <= f.time; ++event)
       steps += clips.clip.events[event].kind == pdw::GaitEventKind::heel_strike;

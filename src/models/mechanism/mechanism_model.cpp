@@ -5,9 +5,9 @@
 #include "io/gait_files.hpp"
 #include "io/mechanism_file.hpp"
 #include "io/sim_outputs.hpp"
+#include "kneed/scene_clip.hpp"
 #include "kneed/stride_map.hpp"
 #include "models/legged_trajectory.hpp"
-#include "models/mechanism/mechanism_geometry.hpp"
 
 namespace pdw::models::mechanism {
 namespace {
@@ -59,14 +59,7 @@ class MechanismModel final : public Model {
   std::vector<SceneSnapshot> frames(const SimulationLimits& limits) const {
     const kneed::WalkTrajectory w = kneed::simulate_walk(kneed::Model(walker_.mechanism), walker_.settings, walker_.start,
                                                          limits.max_steps, limits.max_time, limits.frame_interval);
-    std::vector<SceneSnapshot> out;
-    int steps = 0;
-    std::size_t e = 0;
-    for (const kneed::WalkSample& sample : w.samples) {
-      for (; e < w.events.size() && w.events[e].time <= sample.time; ++e) steps += w.events[e].kind == kneed::EventKind::heel_strike;
-      out.push_back(mechanism_scene(walker_.mechanism, sample, steps));
-    }
-    return out;
+    return kneed::scene_snapshots(walker_.mechanism, w);
   }
 
   nlohmann::json source() const override { return io::kneed_gait_source(source_, file_, walker_.settings); }
