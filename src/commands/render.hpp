@@ -1,6 +1,7 @@
 #pragma once
-// `pdw render` as a function: a walker file simulated and drawn (render::make_video): an MP4, PNG
-// frames and/or a filmstrip of one step.  Everything that can fail is checked before the
+// `pdw render` as a function: a walker file of any model simulated by that model
+// (commands/video_models.hpp) and drawn (render::make_video): an MP4, PNG frames and/or a
+// filmstrip of one step.  Everything that can fail is checked before the
 // simulation starts.  Only in a pdw built with video (PDW_HAS_RENDER).
 #if defined(PDW_HAS_RENDER)
 
@@ -14,6 +15,7 @@ namespace pdw::commands {
 
 struct RenderRequest {
   WalkerInput walker;
+  std::string model;              // --model: "ode" (default) or "kneed" for a gene walker; empty = the file's own
   std::string size = "1280x720";  // WIDTHxHEIGHT
   std::string camera = "follow";  // follow (moves with the hip) or fixed
   bool shadow = true, overlay = true;
