@@ -41,6 +41,7 @@ endif()
 
 set(PDW_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 include(cmake/PdwInstall.cmake)
+include(cmake/PdwPython.cmake)
 
 add_subdirectory(src)
 add_subdirectory(analysis)
@@ -53,6 +54,9 @@ if(PDW_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(PDW_HAS_PYTHON)
+  add_subdirectory(python)  # the Python module pdw over src/commands and the libraries, its pytest tests
 endif()
 
 # In a sanitizer build every executable carries the runtime options (cmake/Sanitizers.cmake).

@@ -23,14 +23,15 @@ std::unique_ptr<models::Model> model_of(const AnalyseRequest& r, const Note& not
 
 }  // namespace
 
-AnalyseResult analyse(const AnalyseRequest& r, const Note& note) {
-  const std::unique_ptr<models::Model> model = model_of(r, note);
-  const models::Walk walk = model->walk(r.steps);
+AnalyseResult analyse(const AnalyseRequest& r, const Note& note) { return analyse(*model_of(r, note), r, note); }
+
+AnalyseResult analyse(const models::Model& model, const AnalyseRequest& r, const Note& note) {
+  const models::Walk walk = model.walk(r.steps);
   for (const auto& line : walk.notes) say(note, line);
-  analysis::AnalysisSettings settings = evolve::with_overrides(model->analysis_defaults(), r.overrides);
+  analysis::AnalysisSettings settings = evolve::with_overrides(model.analysis_defaults(), r.overrides);
   settings.probe_roughness = r.roughness;
   AnalyseResult result;
-  result.model = model->name();
+  result.model = model.name();
   result.report = analysis::analyse_gait(walk.series, &walk.map, settings, walk.exact ? &*walk.exact : nullptr);
   if (result.report.roughness) result.roughness_table = io::roughness_table(*result.report.roughness, walk.series.coordinates);
   result.gait = io::gait_json(result.report, walk.source);

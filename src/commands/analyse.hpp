@@ -14,6 +14,7 @@
 #include "analysis/verdict.hpp"
 #include "commands/request.hpp"
 #include "evolve/walker_analysis.hpp"
+#include "models/model.hpp"
 #include "sim/simulate.hpp"
 
 namespace pdw::commands {
@@ -46,5 +47,8 @@ struct AnalyseResult {
 // request that does not name one walk (a file with --model simplest, neither) or a slope outside
 // (0, 0.1).
 AnalyseResult analyse(const AnalyseRequest& request, const Note& note = {});
+// The same for a model already open (Python's walkers): the request's walker, model, gait, slope
+// and perturbation are not read.
+AnalyseResult analyse(const models::Model& model, const AnalyseRequest& request, const Note& note = {});
 
 }  // namespace pdw::commands

@@ -24,6 +24,7 @@ struct SimulateRequest {
   bool section_rows = false;       // and a row at each section (models::SimulationLimits::section_rows)
   SimSettings sim;                 // its max_steps: the heel strikes to walk (0 = no limit); the rest the ODE walker's
   std::filesystem::path out;       // folder for the three files; empty: none, no trajectory kept
+  bool keep_trajectory = false;    // sample the trajectory's rows even without out (Python)
 };
 
 struct SimulateResult {
@@ -37,5 +38,8 @@ struct SimulateResult {
 // Failure::bad_request when neither steps nor seconds would end the walk; io::WalkerFileError for
 // a walker file that does not read (or a --model its model does not take).
 SimulateResult simulate(const SimulateRequest& request);
+// The same for a model already open (Python's walkers): the request's walker and model are not
+// read, the summary's walker_file is `walker_file`.
+SimulateResult simulate(const models::Model& model, const SimulateRequest& request, const std::string& walker_file);
 
 }  // namespace pdw::commands
