@@ -21,15 +21,11 @@ endforeach()
 add_custom_target(pdw_python_files ALL DEPENDS ${copied})
 add_dependencies(pdw_python pdw_python_files)
 
-# Debian's python3 finds packages in /usr/lib/python3/dist-packages (its own) and, for a local
-# install, /usr/local/lib/python3.X/dist-packages: the directory below the prefix is the one
-# Debian's site.py adds for that prefix.  -DPDW_PYTHON_INSTALL_DIR=... puts it elsewhere.
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  set(default_dir lib/python3/dist-packages)
-else()
-  set(default_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
-endif()
-set(PDW_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING "Where, below the prefix, the pdw Python package is installed")
+# Debian's python3 searches P/lib/python3.X/dist-packages for P = /usr/local (the default prefix)
+# and /usr (its site.py); for another prefix that folder goes on PYTHONPATH (docs/install.md).
+# -DPDW_PYTHON_INSTALL_DIR=... puts the package elsewhere below the prefix.
+set(PDW_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages
+    CACHE STRING "Where, below the prefix, the pdw Python package is installed")
 install(TARGETS pdw_python LIBRARY DESTINATION ${PDW_PYTHON_INSTALL_DIR}/pdw)
 install(FILES ${PDW_PYTHON_FILES} DESTINATION ${PDW_PYTHON_INSTALL_DIR}/pdw)
 
@@ -44,7 +40,7 @@ if(PDW_BUILD_TESTS)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python.${name} PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PDW_SOURCE_DIR=${PDW_SOURCE_ROOT};PDW_CLI=$<TARGET_FILE:pdw>;MPLBACKEND=Agg"
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PDW_SOURCE_DIR=${PDW_SOURCE_ROOT};PDW_BUILD_DIR=${CMAKE_BINARY_DIR};PDW_CLI=$<TARGET_FILE:pdw>;MPLBACKEND=Agg"
                          LABELS python)
   endforeach()
 endif()

@@ -16,12 +16,12 @@ from . import _pdw
 from ._pdw import Gait, Simulation, StrideMap, Walker, analyse, basin, certify, evolve, simulate, stride_map, sweep, has_render
 
 if has_render:
-    from ._pdw import render
+    from ._pdw import frames, render, renderer_draws
 
 from . import testing
 
 __all__ = ["Walker", "Gait", "Simulation", "StrideMap", "load_walker", "walker", "simulate", "analyse", "stride_map",
-           "sweep", "certify", "basin", "evolve", "has_render", "testing"] + (["render"] if has_render else [])
+           "sweep", "certify", "basin", "evolve", "has_render", "testing"] + (["render", "frames", "renderer_draws"] if has_render else [])
 
 
 def load_walker(path, *, model="", allow_out_of_range=False):

@@ -100,5 +100,6 @@ void bind_walkers(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_commands(py::module_& m);
+void bind_frames(py::module_& m);  // in a build with render only
 
 }  // namespace pdw::python

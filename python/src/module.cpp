@@ -30,4 +30,7 @@ PYBIND11_MODULE(_pdw, m) {
   pdw::python::bind_simulation(m);
   pdw::python::bind_analysis(m);
   pdw::python::bind_commands(m);
+#if defined(PDW_HAS_RENDER)
+  pdw::python::bind_frames(m);
+#endif
 }

@@ -1,5 +1,6 @@
 """pdw.sweep, pdw.certify, pdw.basin, pdw.render: the documents `pdw sweep/certify/basin --out D`
 write (sweep.json, certificate.json, basin.json), errors naming the keyword."""
+import numpy as np
 import pytest
 
 import pdw
@@ -76,3 +77,23 @@ def test_a_progress_callback_that_raises_stops_the_render(tmp_path):
     with pytest.raises(KeyboardInterrupt):
         pdw.render(pdw.load_walker(GENE), frames=str(tmp_path / "frames"), seconds=2.0, size="64x48", progress=stop)
     assert len(list((tmp_path / "frames").glob("*.png"))) < 60
+
+
+@pytest.mark.skipif(not pdw.has_render, reason="this pdw is built without video")
+@pytest.mark.parametrize("name", ["rimless-wheel.json", "compass-gait.json", "slope0.05-push.json"])
+def test_frames_are_an_rgb_uint8_array_of_the_walk(name):
+    f = pdw.frames(pdw.load_walker(WALKERS / name), seconds=1.0, fps=25, size="64x48")
+    assert f.dtype == np.uint8 and f.shape == (26, 48, 64, 3)
+    if pdw.renderer_draws:
+        assert f.std() > 10  # a picture, not a blank
+        assert np.any(f[0] != f[-1])  # the walker moved
+
+
+@pytest.mark.skipif(not pdw.has_render, reason="this pdw is built without video")
+def test_frames_of_a_model_without_them_and_bad_keywords():
+    with pytest.raises(ValueError, match="simplest walker's trajectory has no frames"):
+        pdw.frames(pdw.walker(model="simplest", slope=0.009, gait="long", perturbation=0.0), seconds=1.0)
+    with pytest.raises(ValueError, match="^fps = 0: expected a number in"):
+        pdw.frames(pdw.load_walker(RIMLESS), fps=0)
+    with pytest.raises(ValueError, match="^size 64: expected WIDTHxHEIGHT"):
+        pdw.frames(pdw.load_walker(RIMLESS), size="64")
