@@ -11,9 +11,10 @@ complex128).
 """
 import json as _json
 import os as _os
+import tempfile as _tempfile
 
 from . import _pdw
-from ._pdw import Gait, Simulation, StrideMap, Walker, analyse, basin, certify, evolve, simulate, stride_map, sweep, has_render
+from ._pdw import Gait, Simulation, StrideMap, Walker, basin, certify, evolve, simulate, stride_map, sweep, has_render
 
 if has_render:
     from ._pdw import frames, render, renderer_draws
@@ -46,3 +47,35 @@ def walker(parameters=None, /, *, model="", allow_out_of_range=False, **keys):
         document["model"], open_as = model, ""
     source = "pdw.walker(" + ", ".join(document) + ")"
     return _pdw._parse_walker(_json.dumps(document), source, open_as, allow_out_of_range)
+
+
+def analyse(walker, *, steps=80, tolerance=None, fd_step=None, newton_tolerance=None, roughness=False,
+            coordinates=None, bootstrap_samples=500, seed=1):
+    """The gait (pdw.Gait) of a walker's walk of `steps` steps, as `pdw analyse WALKER.json` finds
+    it, or of a series of section states (an N x d array, one row per heel strike; `coordinates`
+    names its columns), as `pdw analyse --data FILE` finds it for that table: the noise floor and
+    tolerances from the data, the multipliers estimated (`bootstrap_samples`, `seed`)."""
+    if isinstance(walker, Walker):
+        return _pdw._analyse_walker(walker, steps, tolerance, fd_step, newton_tolerance, roughness)
+    for keyword, value in (("fd_step", fd_step), ("newton_tolerance", newton_tolerance), ("roughness", roughness)):
+        if value not in (None, False):
+            raise ValueError(f"{keyword}: a series of sections has no stride map to take it (give a pdw.Walker)")
+    import numpy
+    try:
+        sections = numpy.asarray(walker, dtype=numpy.float64)
+    except (TypeError, ValueError):
+        sections = None
+    if sections is None or sections.ndim != 2 or sections.shape[0] < 1 or sections.shape[1] < 1:
+        raise ValueError("walker: expected a pdw.Walker or the section states as an N x d array (one row per heel strike), got "
+                         + repr(walker)[:200])
+    names = list(coordinates) if coordinates is not None else [f"x{j}" for j in range(sections.shape[1])]
+    if len(names) != sections.shape[1]:
+        raise ValueError(f"coordinates: {len(names)} names for sections of dimension {sections.shape[1]}")
+    # The table `pdw analyse --data` reads, each value to the digits that read back as the same double.
+    with _tempfile.TemporaryDirectory(prefix="pdw-sections-") as folder:
+        table = _os.path.join(folder, "sections.csv")
+        numpy.savetxt(table, sections, delimiter=",", fmt="%.17g", header=",".join(names), comments="")
+        try:
+            return _pdw._analyse_data(table, tolerance, bootstrap_samples, seed)
+        except (ValueError, RuntimeError) as e:
+            raise type(e)(str(e).replace(table, "walker (the sections)")) from None

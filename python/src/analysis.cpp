@@ -1,7 +1,8 @@
 // pdw.analyse: a walker's walk through commands::analyse (what `pdw analyse W` computes, gait.json's
-// document included), or a series of section states (N x d, one row per heel strike) through the
-// analyser alone (analysis::analyse_gait without a stride map: no fixed point, stability from the
-// least-squares multipliers).  The result carries the period, the transient, the fixed point,
+// document included), or a series of section states (N x d, one row per heel strike) through
+// commands::analyse_data, as `pdw analyse --data FILE` analyses a table of them (pdw/__init__.py
+// writes the array as that table: no fixed point, the multipliers estimated, the noise floor and
+// tolerances from the data).  The result carries the period, the transient, the fixed point,
 // the Floquet multipliers as a complex array and the verdict with its reasons
 // (analysis::judge, as `pdw analyse --assert-periodic` prints them).
 #include <complex>
@@ -10,7 +11,7 @@
 #include "analysis/verdict.hpp"
 #include "bindings.hpp"
 #include "commands/analyse.hpp"
-#include "io/gait_files.hpp"
+#include "commands/analyse_data.hpp"
 
 namespace pdw::python {
 namespace {
@@ -54,44 +55,20 @@ Gait analyse_walker(const Walker& walker, int steps, const evolve::AnalysisOverr
   return {a.model, std::move(a.report), std::move(a.verdict), std::move(a.gait)};
 }
 
-Gait analyse_sections(const py::object& data, const py::object& coordinates, const evolve::AnalysisOverrides& overrides) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(data);
-  if (!a || a.ndim() != 2 || a.shape(0) < 1 || a.shape(1) < 1)
-    throw py::value_error("walker: expected a pdw.Walker or the section states as an N x d array (one row per heel strike), got " +
-                          py::repr(data).cast<std::string>().substr(0, 200));
-  analysis::GaitSeries s;
-  const long n = static_cast<long>(a.shape(0)), d = static_cast<long>(a.shape(1));
-  for (long i = 0; i < n; ++i) s.sections.push_back(Eigen::Map<const Eigen::VectorXd>(a.data() + i * d, d));
-  if (coordinates.is_none()) {
-    for (long j = 0; j < d; ++j) s.coordinates.push_back("x" + std::to_string(j));
-  } else {
-    s.coordinates = coordinates.cast<std::vector<std::string>>();
-    if (static_cast<long>(s.coordinates.size()) != d)
-      throw py::value_error("coordinates: " + std::to_string(s.coordinates.size()) + " names for sections of dimension " + std::to_string(d));
-  }
-  // A bare series says nothing of time, length or energy.
-  const double unknown = std::numeric_limits<double>::quiet_NaN();
-  s.heel_strike_times.assign(n, unknown);
-  s.step_periods.assign(n - 1, unknown);
-  s.step_lengths.assign(n - 1, unknown);
-  s.energy_lost.assign(n - 1, unknown);
-  const analysis::AnalysisSettings settings = evolve::with_overrides({}, overrides);
-  Gait g;
-  {
-    py::gil_scoped_release released;
-    g.report = analysis::analyse_gait(s, nullptr, settings);
-  }
-  g.verdict = analysis::judge(g.report);
-  g.gait = io::gait_json(g.report, {{"kind", "sections"}, {"steps", n - 1}});
-  return g;
+// `pdw analyse --data FILE` (commands::analyse_data): the sections' table as the CLI reads it.
+Gait analyse_data(const std::string& file, const py::object& tolerance, const py::object& bootstrap_samples, const py::object& seed) {
+  commands::AnalyseDataRequest r;
+  r.data = file;
+  if (!tolerance.is_none()) r.tolerance = checked_number(tolerance, "tolerance", 1e-15, 1, "section units");
+  r.bootstrap_samples = checked_integer(bootstrap_samples, "bootstrap_samples", 10, 100000, "");
+  r.seed = static_cast<std::uint64_t>(checked_integer(seed, "seed", 0, std::numeric_limits<int>::max(), ""));
+  commands::AnalyseDataResult a = keyworded({{"--data", "walker"}, {"--tolerance", "tolerance"}}, [&] { return commands::analyse_data(r); });
+  return {"", std::move(a.sections->gait), std::move(a.verdict), std::move(a.gait)};
 }
 
-Gait analyse(const py::object& walker, const py::object& steps, const py::object& tolerance, const py::object& fd_step,
-             const py::object& newton_tolerance, bool roughness, const py::object& coordinates) {
-  const evolve::AnalysisOverrides o = overrides_of(tolerance, fd_step, newton_tolerance);
-  if (py::isinstance<Walker>(walker))
-    return analyse_walker(walker.cast<const Walker&>(), checked_integer(steps, "steps", 1, 10000000, "steps"), o, roughness);
-  return analyse_sections(walker, coordinates, o);
+Gait analyse_walker_keywords(const Walker& walker, const py::object& steps, const py::object& tolerance, const py::object& fd_step,
+                             const py::object& newton_tolerance, bool roughness) {
+  return analyse_walker(walker, checked_integer(steps, "steps", 1, 10000000, "steps"), overrides_of(tolerance, fd_step, newton_tolerance), roughness);
 }
 
 }  // namespace
@@ -118,10 +95,9 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("coordinates", [](const Gait& g) { return g.report.series.coordinates; })
       .def_property_readonly("gait", [](const Gait& g) { return python_of(g.gait); }, "gait.json's document")
       .def("__repr__", [](const Gait& g) { return "<pdw.Gait " + g.verdict.explanation() + ">"; });
-  m.def("analyse", &analyse, py::arg("walker"), py::kw_only(), py::arg("steps") = 80, py::arg("tolerance") = py::none(),
-        py::arg("fd_step") = py::none(), py::arg("newton_tolerance") = py::none(), py::arg("roughness") = false,
-        py::arg("coordinates") = py::none(),
-        "The gait of a walker's walk of `steps` steps (pdw analyse), or of a series of section states (N x d)");
+  m.def("_analyse_walker", &analyse_walker_keywords, py::arg("walker"), py::arg("steps"), py::arg("tolerance"), py::arg("fd_step"),
+        py::arg("newton_tolerance"), py::arg("roughness"));
+  m.def("_analyse_data", &analyse_data, py::arg("file"), py::arg("tolerance"), py::arg("bootstrap_samples"), py::arg("seed"));
 }
 
 }  // namespace pdw::python

@@ -41,28 +41,45 @@ def test_rimless_wheel_closed_forms():
     assert g.fixed_point_converged and g.model == "rimless_wheel"
 
 
-def test_a_series_of_sections():
+def linear_map_sections(n=45):
     # x(n+1) - x* = A (x(n) - x*): a linear map with multipliers 0.6 and -0.5, period 1.
     A = np.array([[0.6, 0.0], [0.0, -0.5]])
-    x, star = np.array([1.5, -0.4]), np.array([1.0, 0.2])
-    rows = [x]
-    for _ in range(45):
+    star = np.array([1.0, 0.2])
+    rows = [np.array([1.5, -0.4])]
+    for _ in range(n):
         rows.append(star + A @ (rows[-1] - star))
-    g = pdw.analyse(np.array(rows), coordinates=["a", "b"])
-    assert g.period == 1 and g.stable and g.periodic_and_stable
+    return np.array(rows)
+
+
+def test_a_series_of_sections_is_the_clis_analyse_data(tmp_path, cli_json):
+    sections = linear_map_sections()
+    g = pdw.analyse(sections, coordinates=["a", "b"])
+    assert g.period == 1 and g.periodic_and_stable and g.outcome == "periodic"
     assert g.fixed_point is None and g.floquet_multipliers.shape == (0,)  # no stride map: no Newton
     assert sorted(complex(z).real for z in g.estimated_multipliers) == pytest.approx([-0.5, 0.6], abs=1e-6)
     assert g.coordinates == ["a", "b"] and g.sections.shape == (46, 2)
+    table = tmp_path / "sections.csv"
+    np.savetxt(table, sections, delimiter=",", fmt="%.17g", header="a,b", comments="")
+    cli = cli_json("analyse", "--data", table, file="gait.json")
+    mine = g.gait
+    assert mine["source"].pop("file") != cli["source"].pop("file")  # a temporary copy, and the user's file
+    assert mine == cli
+
+
+def test_too_few_sections_say_how_many_are_needed():
+    with pytest.raises(ValueError, match=r"^walker \(the sections\): 3 sections; the analysis needs at least"):
+        pdw.analyse(linear_map_sections(2))
 
 
 def test_a_series_of_period_2_and_one_that_grows():
     two = np.array([[1.0 + (-1) ** n * 0.5] for n in range(40)])
     g = pdw.analyse(two)
     assert g.period == 2 and g.outcome == "periodic"
+    # growing by 1.05 a stride: the data analyser reads the spread as noise (docs/analysis.md says
+    # when it does), and the fit finds the multiplier outside the unit circle
     grows = np.array([[1.05 ** n] for n in range(40)])
     g = pdw.analyse(grows)
-    assert g.outcome == "not_periodic" and not g.periodic_and_stable
-    assert g.verdict[0].startswith("not periodic")
+    assert not g.periodic_and_stable and g.verdict[1].startswith("unstable: estimated multiplier (least squares) 1.05")
 
 
 def test_bad_input_names_the_keyword():
@@ -75,3 +92,5 @@ def test_bad_input_names_the_keyword():
         pdw.analyse("rimless-wheel.json")
     with pytest.raises(ValueError, match="^coordinates: 1 names for sections of dimension 2"):
         pdw.analyse(np.zeros((10, 2)), coordinates=["a"])
+    with pytest.raises(ValueError, match="^fd_step: a series of sections has no stride map"):
+        pdw.analyse(linear_map_sections(), fd_step=1e-6)

@@ -56,12 +56,11 @@ def test_ten_thousand_calls_leak_nothing():
     w = pdw.load_walker(WALKERS / "rimless-wheel.json")
     P = pdw.stride_map(w)
     x = np.array([1.5])
-    series = np.array([[1.0 + 0.5 ** n] for n in range(30)])
 
     def calls(n):
         for _ in range(n):
             P(x), P.jacobian(x), P.step(x)
-            pdw.analyse(series).verdict
+            pdw.analyse(w, steps=3).verdict
             pdw.load_walker(WALKERS / "rimless-wheel.json").parameters
             try:
                 pdw.simulate(w, steps=-1)

@@ -18,9 +18,15 @@ def test_the_wrong_period_says_which():
         assert_periodic(pdw.load_walker(WALKERS / "rimless-wheel.json"), period=2, steps=60)
 
 
-def test_a_series_that_does_not_settle_says_why():
-    with pytest.raises(AssertionError, match=r"^not periodic: not periodic"):
+def test_a_series_that_grows_says_why():
+    with pytest.raises(AssertionError, match=r"^periodic but not stable: .*unstable: estimated multiplier"):
         assert_periodic(np.array([[1.05 ** n] for n in range(40)]))
+
+
+def test_a_walk_that_does_not_settle_says_why():
+    # 5 steps of the rimless wheel from omega 1.5: still converging (by 0.5 a step) onto its gait
+    with pytest.raises(AssertionError, match=r"^not periodic: not periodic: no k <= 16"):
+        assert_periodic(pdw.load_walker(WALKERS / "rimless-wheel.json"), steps=5)
 
 
 def test_periodic_without_known_stability_fails_only_when_stability_is_asked():
