@@ -39,7 +39,7 @@ TEST(InstalledPdw, TheSlope005WalkerIsPeriodicAndStable) {
 }
 
 TEST(InstalledPdw, TheTable1WalkerFallsAndTheAssertionSaysWhy) {
-  const pdw::Walker walker = shipped("paper-table1.json");
+  const pdw::Walker walker = shipped("counterexamples/paper-table1.json");
   pdw::SimSettings sim;
   sim.max_time = 20.0;
   EXPECT_EQ(pdw::simulate(walker, sim).outcome, pdw::Outcome::fell);

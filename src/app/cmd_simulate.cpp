@@ -22,7 +22,7 @@ void add_simulate(CLI::App& app) {
   auto o = std::make_shared<pdw::commands::SimulateRequest>();
   auto* cmd = app.add_subcommand("simulate", "Simulate a walker file from its initial condition to an outcome, by its own model");
   cmd->footer("Models (the walker file's 'model', or what its content implies): " + pdw::models::models_help());
-  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON), e.g. assets/walkers/paper-table1.json")
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON), e.g. assets/walkers/slope0.1-push.json")
       ->required()->check(CLI::ExistingFile);
   add_setting_flag(*cmd, "--steps", o->sim.max_steps, integer_setting(0, 10000000, "steps", "Stop after this many heel strikes (0 = no step limit)"));
   add_setting_flag(*cmd, "--seconds", o->seconds,

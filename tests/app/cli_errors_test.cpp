@@ -25,7 +25,7 @@ TEST(Cli, SimulateReportsABadWalkerFileAndExitsNonZero) {
 }
 
 TEST(Cli, SimulatePrintsASummaryOfTheShippedWalker) {
-  const CommandRun r = pdw("simulate " + std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json --seconds 20");
+  const CommandRun r = pdw("simulate " + std::string(PDW_SOURCE_ROOT) + "/assets/walkers/counterexamples/paper-table1.json --seconds 20");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"outcome\": \"fell\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"steps\": 2"), std::string::npos) << r.output;

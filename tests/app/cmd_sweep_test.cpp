@@ -80,7 +80,7 @@ TEST(CmdSweep, MalformedReversedZeroNegativeOrTooManySlopesExitTwo) {
 
 TEST(CmdSweep, AWalkerWithNoOrbitAtTheFirstSlopeExitsOne) {
   // The paper's Table 1 walker falls after 2 steps in this model (docs/model.md).
-  expect_error(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json --slopes 0.2974 --no-plot", 1,
+  expect_error(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/counterexamples/paper-table1.json --slopes 0.2974 --no-plot", 1,
                "the walker falls at slope 0.2974 after");
 }
 
@@ -95,7 +95,7 @@ TEST(CmdSweep, BadInputForTheExactModelIsAClearError) {
   // A mechanism file is swept by its own model with no flag; it has no ODE walker to ask for.
   expect_error(root + "compass-gait.json --model ode --slopes 0.05", 2, "is a mechanism walker, which has one model: --model ode");
   // No orbit at the start: Table 1's walker falls from its own start at 0.2974.
-  expect_error(root + "paper-table1.json --model kneed --slopes 0.2974 --no-plot", 1,
+  expect_error(root + "counterexamples/paper-table1.json --model kneed --slopes 0.2974 --no-plot", 1,
                "the walker falls at slope 0.2974 after 0 of 100 steps");
 }
 

@@ -119,7 +119,7 @@ TEST(SweepCommand, RefusesSlopesStartsAndModelsNamingTheInput) {
 TEST(SweepCommand, NoOrbitAtTheStartIsUnsuccessfulNotABadRequest) {
   // The paper's Table 1 walker falls from its own start at 0.2974 (docs/model.md).
   SweepRequest r;
-  r.walker.file = pdw_test::walkers + "paper-table1.json";
+  r.walker.file = pdw_test::walkers + "counterexamples/paper-table1.json";
   r.model = "kneed";
   r.slopes = "0.2974";
   EXPECT_TRUE(pdw_test::FailsWith([&] { sweep(r); }, pdw::commands::Failure::Kind::unsuccessful,

@@ -48,7 +48,7 @@ TEST(Basin, NoOrbitOrAnEmptyGridIsAnError) {
   BasinSettings s;
   s.thetas = {0.3};
   s.pushes = {0.0};
-  EXPECT_THROW(measure_basin(shipped("paper-table1"), s), std::runtime_error);  // falls after 2 steps
+  EXPECT_THROW(measure_basin(shipped("counterexamples/paper-table1"), s), std::runtime_error);  // falls after 2 steps
   s.pushes.clear();
   EXPECT_THROW(measure_basin(shipped("slope0.05-push"), s), std::invalid_argument);
 }

@@ -47,7 +47,8 @@ TEST(Certify, APeriodOneWalkerWhoseModelsAgreeIsCertified) {
 
 TEST(Certify, EveryShippedGeneWalkerRecordsItsVerdict) {
   int recorded = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(PDW_SOURCE_ROOT) + "/assets/walkers")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(PDW_SOURCE_ROOT) + "/assets/walkers")) {
+    if (entry.path().extension() != ".json") continue;  // the counterexamples' README
     const nlohmann::json doc = nlohmann::json::parse(std::ifstream(entry.path()));
     if (!doc.contains("genes")) continue;  // a mechanism, a rimless wheel: no gene walker to certify
     ASSERT_TRUE(doc.at("provenance").contains("certificate")) << entry.path() << ": run scripts/certify-walkers";

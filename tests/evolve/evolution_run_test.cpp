@@ -241,7 +241,7 @@ TEST(EvolutionRun, ARobustWinnerThatIsNotCertifiedDoesNotCount) {
   // 4, so its ODE walk has no period.
   auto config = pdw_test::seeded_config();
   config.problem.slope = 0.15;
-  config.start_from = {pdw_test::shipped_walker("evolved-rest-slope0.15.json")};
+  config.start_from = {pdw_test::shipped_walker("counterexamples/evolved-rest-slope0.15.json")};
   config.problem.evolve_push = false;
   config.ga.population = 2;
   config.ga.generations = 0;

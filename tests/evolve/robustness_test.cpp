@@ -27,7 +27,7 @@ TEST(Robustness, AShippedWalkerPasses) {
 }
 
 TEST(Robustness, TwoThreadsGiveTheReportOfOne) {
-  const auto f = io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json");
+  const auto f = io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/counterexamples/paper-table1.json");
   RobustnessSettings r;
   r.required_steps = 3;
   r.second_dt = 0.002;

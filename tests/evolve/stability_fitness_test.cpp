@@ -68,7 +68,7 @@ TEST(StabilityFitness, APeriodTwoWalkerScoresItsPeriodTwoOrbit) {
 // start Newton finds a period-1 orbit of the exact model (unstable, max |λ| 3.4).  A walker that
 // falls from its start has no gait to score, stable or not: it scores its ODE steps.
 TEST(StabilityFitness, AWalkerThatFallsInOdeFromItsStartScoresItsStepsOnly) {
-  Walker w = shipped("evolved-rest-slope0.15");
+  Walker w = shipped("counterexamples/evolved-rest-slope0.15");
   w.slope = 0.21;
   const StabilitySettings settings;
   const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);

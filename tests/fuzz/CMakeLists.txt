@@ -10,7 +10,7 @@ set(pdw_fuzz_libs_data_table pdw_io)
 # The command line: pdw's commands as pdw links them (src/app's pdw_cli: all of src/app but main.cpp).
 set(pdw_fuzz_libs_cli pdw_cli)
 # Seeds beyond tests/fuzz/corpus/NAME: the files pdw ships.
-file(GLOB pdw_fuzz_seeds_walker_file ${PDW_SOURCE_ROOT}/assets/walkers/*.json ${PDW_SOURCE_ROOT}/docs/results/walkers/*.json)
+file(GLOB pdw_fuzz_seeds_walker_file ${PDW_SOURCE_ROOT}/assets/walkers/*.json ${PDW_SOURCE_ROOT}/assets/walkers/counterexamples/*.json ${PDW_SOURCE_ROOT}/docs/results/walkers/*.json)
 file(GLOB pdw_fuzz_seeds_experiment_config ${PDW_SOURCE_ROOT}/assets/configs/*.toml ${PDW_SOURCE_ROOT}/docs/results/*.toml)
 set(pdw_fuzz_seeds_checkpoint "")
 set(pdw_fuzz_seeds_cli "")

@@ -45,7 +45,7 @@ TEST(WalkerFile, RoundTripsBitForBit) {
 }
 
 TEST(WalkerFile, ShippedPaperWalkerLoads) {
-  const WalkerFile f = load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/paper-table1.json");
+  const WalkerFile f = load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/counterexamples/paper-table1.json");
   EXPECT_EQ(to_array(f.walker.genes), to_array(Genes{}));
   EXPECT_EQ(f.walker.slope, 0.2974);
   EXPECT_EQ(f.walker.gravity, 0.5099);
