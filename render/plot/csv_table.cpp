@@ -11,21 +11,26 @@ std::string at(const std::string& source, std::size_t line) {
   return source + ":" + std::to_string(line) + ": ";
 }
 
-std::vector<std::string> split_fields(std::string_view line, const std::string& source,
-                                      std::size_t line_number) {
+// One record of RFC 4180 CSV from `text` at `pos`, which it moves past the record's line break.
+// A quoted field may hold commas, quotes ("") and line breaks, so a record may span lines; `line`
+// counts them.  An unquoted CR before the LF is part of the line break.
+std::vector<std::string> read_record(std::string_view text, std::size_t& pos, std::size_t& line,
+                                     const std::string& source) {
+  const std::size_t first_line = line;
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false;
   bool was_quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
+  while (pos < text.size()) {
+    const char c = text[pos++];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      if (c == '"' && pos < text.size() && text[pos] == '"') {
         field += '"';
-        ++i;
+        ++pos;
       } else if (c == '"') {
         quoted = false;
       } else {
+        if (c == '\n') ++line;
         field += c;
       }
     } else if (c == '"' && field.empty() && !was_quoted) {
@@ -35,13 +40,17 @@ std::vector<std::string> split_fields(std::string_view line, const std::string& 
       fields.push_back(std::move(field));
       field.clear();
       was_quoted = false;
+    } else if (c == '\n') {
+      ++line;
+      break;
+    } else if (c == '\r' && (pos == text.size() || text[pos] == '\n')) {
+      continue;
     } else {
       field += c;
     }
   }
   if (quoted) {
-    throw CsvError(at(source, line_number) + "unterminated quoted field " +
-                   std::to_string(fields.size() + 1));
+    throw CsvError(at(source, first_line) + "unterminated quoted field " + std::to_string(fields.size() + 1));
   }
   fields.push_back(std::move(field));
   return fields;
@@ -72,16 +81,13 @@ std::optional<double> parse_number(std::string_view text) {
 CsvTable CsvTable::parse(std::string_view text, std::string source) {
   CsvTable table;
   table.source_ = std::move(source);
-  std::size_t line_number = 0;
+  std::size_t line = 1;
+  std::size_t pos = 0;
   bool have_header = false;
-  while (!text.empty()) {
-    const auto newline = text.find('\n');
-    std::string_view line = text.substr(0, newline);
-    text = newline == std::string_view::npos ? std::string_view{} : text.substr(newline + 1);
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (trim(line).empty()) continue;
-    auto fields = split_fields(line, table.source_, line_number);
+  while (pos < text.size()) {
+    const std::size_t line_number = line;
+    auto fields = read_record(text, pos, line, table.source_);
+    if (fields.size() == 1 && trim(fields[0]).empty()) continue;  // a blank line
     if (!have_header) {
       for (std::size_t k = 0; k < fields.size(); ++k) {
         const std::string name(trim(fields[k]));

@@ -19,7 +19,8 @@ struct CsvError : std::runtime_error {
 class CsvTable {
  public:
   // `source` names the input in error messages (normally the file's path).  The first non-empty
-  // line is the header; blank lines are ignored; fields may be "double-quoted" ("" is a quote).
+  // record is the header; blank lines are ignored; fields may be "double-quoted" ("" is a quote)
+  // and then hold commas and line breaks (RFC 4180), so a record may span lines.
   // Throws CsvError: no header, a duplicate or empty column name, a row whose field count
   // differs from the header's.
   static CsvTable parse(std::string_view text, std::string source);

@@ -257,12 +257,22 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 FigurePlan plan_figures(const PlotInputs& inputs, const FigureOptions& options) {
   Planner p{inputs, options, {}, {}, std::nullopt};
-  if (inputs.gait_json) p.gait = parse_gait_summary(inputs.gait_json->text, inputs.gait_json->path);
-  p.return_maps();
-  p.step_series();
-  p.trajectory();
-  p.evolution();
-  p.sweep();
+  // Each group of figures on its own: a malformed input fails its figures, not the others'.
+  const auto group = [&p](const char* figures, const auto& plan_them) {
+    try {
+      plan_them();
+    } catch (const std::exception& e) {
+      p.plan.failures.push_back(std::string(figures) + ": " + e.what());
+    }
+  };
+  group("gait summary (step series, cycle marks)", [&] {
+    if (inputs.gait_json) p.gait = parse_gait_summary(inputs.gait_json->text, inputs.gait_json->path);
+  });
+  group("return maps", [&] { p.return_maps(); });
+  group("step period, step length", [&] { p.step_series(); });
+  group("hip height, phase portraits", [&] { p.trajectory(); });
+  group("evolution", [&] { p.evolution(); });
+  group("bifurcation, multipliers", [&] { p.sweep(); });
   return std::move(p.plan);
 }
 

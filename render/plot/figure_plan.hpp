@@ -2,8 +2,9 @@
 // Which figures the outputs of `pdw evolve`, `pdw simulate` and `pdw analyse` call for, built
 // from the text of those files (no I/O here: plot_directory.hpp reads them).  Inputs are read by
 // header name / key; a figure whose inputs are absent is skipped (listed in `skipped`), a curve
-// whose column is missing is left out with a warning, and malformed input throws an error that
-// names the file, line and column (CsvError, GaitJsonError).
+// whose column is missing is left out with a warning, and malformed input fails the figures drawn
+// from it, listed in `failures` with the error that names the file, line and column (CsvError,
+// GaitJsonError, SweepJsonError); the figures of the other inputs are still planned.
 //
 //   gait.json + return_map.csv  -> return_map_period, return_map_<coordinate> ...
 //   gait.json                   -> step_period, step_length
@@ -38,6 +39,9 @@ struct FigurePlan {
   std::vector<Figure> figures;
   std::vector<std::string> skipped;   // "return maps: no return_map.csv", ...
   std::vector<std::string> warnings;  // "evolution.csv: no column 'mean': curve left out", ...
+  // Figures whose input is malformed, one line each ("evolution: evolution.csv:3: 2 fields, but
+  // the header has 3"): a bad input fails only the figures drawn from it.
+  std::vector<std::string> failures;
 };
 
 FigurePlan plan_figures(const PlotInputs& inputs, const FigureOptions& options);

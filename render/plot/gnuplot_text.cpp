@@ -41,6 +41,7 @@ std::string file_stem(std::string_view name) {
       in_run = true;
     }
   }
+  if (out.size() > file_stem_max) out.resize(file_stem_max);
   return out.empty() ? "_" : out;
 }
 

@@ -6,6 +6,7 @@
 // substitution and no @macros; the only special character is the quote itself, written ''.
 // Scripts also set the terminal `noenhanced`, so @ ^ _ & { } ~ in titles are drawn as typed.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -21,6 +22,9 @@ std::string number(double value);
 
 // A file-name stem from a free-form name: letters, digits, '-' and '_' kept, runs of anything
 // else become one '_', and a quote becomes "_prime" (theta' -> theta_prime; never empty: "" gives "_").
+// At most file_stem_max characters, so that NAME.png stays a valid file name (255 bytes at most)
+// whatever the name: a longer one is cut there.
+inline constexpr std::size_t file_stem_max = 64;
 std::string file_stem(std::string_view name);
 
 }  // namespace pdw::plot

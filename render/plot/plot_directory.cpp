@@ -62,13 +62,14 @@ PlotResult plot_directory(const fs::path& dir, const PlotOptions& options) {
   report.figures_dir = options.figures_dir.empty() ? dir / "figures" : options.figures_dir;
   report.skipped = std::move(plan.skipped);
   report.warnings = std::move(plan.warnings);
+  report.failures = std::move(plan.failures);
   for (const Figure& figure : plan.figures) {
     DrawnFigure drawn;
     try {
       drawn = draw_figure(figure, report.figures_dir, options.runner);
     } catch (const GnuplotMissing&) {
       throw;
-    } catch (const GnuplotError& e) {
+    } catch (const std::exception& e) {  // gnuplot's failure, or a file that cannot be written
       report.failures.push_back(figure.name + ": " + e.what());
       continue;
     }

@@ -29,7 +29,7 @@ struct PlotResult {
   std::vector<DrawnFigure> drawn;
   std::vector<std::string> skipped;   // figures whose inputs are absent, and why
   std::vector<std::string> warnings;  // curves left out; gnuplot's stderr on success
-  std::vector<std::string> failures;  // figures gnuplot failed on (the others are still drawn)
+  std::vector<std::string> failures;  // figures that failed, and why (the others are still drawn)
   // Every file written: per figure its .dat, .gp and images, in drawing order.
   std::vector<std::filesystem::path> written_files() const;
   // For the terminal: a line per figure drawn ("  NAME  NAME.png  NAME.svg  NAME.gp  (12 ms)"),
@@ -40,10 +40,10 @@ struct PlotResult {
 // The input files plot_directory looks for, in this order.
 const std::vector<std::string>& plot_input_names();
 
-// Throws NothingToPlot when DIR holds none of plot_input_names(); CsvError / GaitJsonError /
-// SweepJsonError for malformed input (naming file, line, column); GnuplotMissing when gnuplot cannot start.  A
-// figure gnuplot fails on is listed in `failures` (with gnuplot's message) and the rest are drawn:
-// callers should treat a non-empty `failures` as an error.
+// Throws NothingToPlot when DIR holds none of plot_input_names(); GnuplotMissing when gnuplot
+// cannot start.  A figure that fails (malformed input, naming file, line and column; gnuplot's
+// error; a file that cannot be written) is listed in `failures` with its error and the rest are
+// drawn: callers should treat a non-empty `failures` as an error.
 PlotResult plot_directory(const std::filesystem::path& dir, const PlotOptions& options = {});
 
 }  // namespace pdw::plot

@@ -122,7 +122,12 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   if (!r.no_video) video(job, results, best, p);
 #endif
   say_stage(p, 5, "draw the figures");
-  result.figure_failures = plot::plot_directory(r.out).failures;
+  // The figures never stop the report: whatever fails there is a note, and report.md says the rest.
+  try {
+    result.figure_failures = plot::plot_directory(r.out).failures;
+  } catch (const std::exception& e) {
+    result.figure_failures = {std::string("figures: ") + e.what()};
+  }
   for (const auto& f : result.figure_failures) say(p.note, "figure failed: " + f);
   say_stage(p, 6, "write report.md and report.html");
   io::write_run_report(results, r.out);

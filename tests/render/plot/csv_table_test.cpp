@@ -32,6 +32,17 @@ TEST(CsvTable, QuotedFieldsMayHoldCommasAndQuotes) {
   EXPECT_EQ(t.strings("name"), (std::vector<std::string>{"a, \"b\""}));
 }
 
+TEST(CsvTable, QuotedFieldsMayHoldLineBreaksAsRfc4180Allows) {
+  // evolution.csv of a stage named "walk\nfast" (src/io's csv_field quotes it): one record over
+  // two lines, and the rows after it keep their own line numbers.
+  const auto t = CsvTable::parse("generation,stage_name,best\n0,\"walk\nfast\",1\r\n1,\"a\r\nb\",2\n2,x,y\n", "e.csv");
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_EQ(t.strings("stage_name"), (std::vector<std::string>{"walk\nfast", "a\r\nb", "x"}));
+  EXPECT_EQ(t.numbers("generation"), (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(error_of([&] { t.numbers("best"); }), "e.csv:6: column 'best' (field 3): 'y' is not a number");
+  EXPECT_EQ(error_of([] { CsvTable::parse("a,b\n\"x\ny\",1,2\n", "r.csv"); }), "r.csv:2: 3 fields, but the header has 2");
+}
+
 TEST(CsvTable, NonNumberNamesFileLineAndColumn) {
   const auto t = CsvTable::parse("t,hip_z\n0,1\n\n0.1,abc\n", "dir/trajectory.csv");
   const std::string e = error_of([&] { t.numbers("hip_z"); });

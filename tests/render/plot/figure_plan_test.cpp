@@ -142,22 +142,23 @@ TEST(PlanFigures, ReturnMapCoordinatesComeFromTheHeaderWithoutGaitJson) {
   EXPECT_THAT(plan.figures[1].data, Not(HasSubstr("fixed point")));
 }
 
-TEST(PlanFigures, MalformedCsvNamesFileAndLine) {
+TEST(PlanFigures, MalformedCsvFailsItsFiguresNamingFileAndLineAndTheOthersArePlanned) {
   PlotInputs in;
   in.trajectory_csv = SourceText{"run/trajectory.csv", "t,hip_z\n0,0.9\n0.01,0.9,7\n"};
-  try {
-    plan_figures(in, FigureOptions{});
-    FAIL() << "no error";
-  } catch (const CsvError& e) {
-    EXPECT_STREQ(e.what(), "run/trajectory.csv:3: 3 fields, but the header has 2");
-  }
+  in.evolution_csv = SourceText{"run/evolution.csv", "generation,stage,best,mean\n0,0,1,0.5\n1,0,2,1\n"};
+  FigurePlan plan = plan_figures(in, FigureOptions{});
+  EXPECT_THAT(plan.failures, ElementsAre("hip height, phase portraits: run/trajectory.csv:3: 3 fields, but the header has 2"));
+  EXPECT_THAT(names(plan), ElementsAre("evolution_fitness"));
   in.trajectory_csv = SourceText{"run/trajectory.csv", "t,hip_z\n0,0.9\n0.01,x\n"};
-  try {
-    plan_figures(in, FigureOptions{});
-    FAIL() << "no error";
-  } catch (const CsvError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("run/trajectory.csv:3: column 'hip_z' (field 2): 'x' is not a number"));
-  }
+  plan = plan_figures(in, FigureOptions{});
+  ASSERT_EQ(plan.failures.size(), 1u);
+  EXPECT_THAT(plan.failures[0], HasSubstr("run/trajectory.csv:3: column 'hip_z' (field 2): 'x' is not a number"));
+  // A stage name with a line break, as evolution.csv quotes it (RFC 4180), is read, not an error.
+  in.trajectory_csv.reset();
+  in.evolution_csv = SourceText{"run/evolution.csv", "generation,stage,stage_name,best,mean\n0,0,\"walk\nfast\",1,0.5\n"};
+  plan = plan_figures(in, FigureOptions{});
+  EXPECT_TRUE(plan.failures.empty()) << plan.failures.front();
+  EXPECT_THAT(names(plan), ElementsAre("evolution_fitness"));
 }
 
 TEST(Interpolate, LinearInsideClampedOutside) {

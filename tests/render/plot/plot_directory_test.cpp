@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "render/plot/gnuplot_text.hpp"
 #include "plot_test_support.hpp"
 
 namespace pdw::plot {
@@ -118,6 +119,31 @@ TEST(PlotDirectory, AFigureGnuplotFailsOnIsListedAndTheOthersStillRun) {
   EXPECT_THAT(report.failures[1], HasSubstr("evolution_steps: gnuplot failed (exit status 1)"));
   EXPECT_FALSE(fs::exists(dir.path() / "figures" / "evolution_fitness.png"));
   EXPECT_TRUE(fs::exists(dir.path() / "figures" / "evolution_fitness.gp"));  // kept for debugging
+}
+
+// One bad input fails only its own figures: a malformed trajectory.csv fails the hip height and
+// phase portraits (named, with the file and line), a 300-character coordinate name is cut to a
+// valid file name, and every other figure is drawn.
+TEST(PlotDirectory, AMalformedInputFailsOnlyItsFiguresAndALongNameStillGivesAFile) {
+  REQUIRE_GNUPLOT();
+  test::TempDir dir;
+  test::write_fixture_outputs(dir.path());
+  test::write_text(dir.path() / "trajectory.csv", "t,hip_z\n0,0.9\n0.01,0.9,7\n");
+  const std::string long_name(300, 'q');
+  test::write_text(dir.path() / "return_map.csv", "n,transient,period_n,period_n1," + long_name + "_n," + long_name +
+                                                    "_n1\n0,1,1,2,3,4\n1,0,2,3,4,5\n");
+  fs::remove(dir.path() / "gait.json");  // its coordinates are theta, theta', phi: take them from the header
+  const PlotResult report = plot_directory(dir.path(), small());
+  ASSERT_EQ(report.failures.size(), 1u);
+  EXPECT_EQ(report.failures[0], "hip height, phase portraits: " + (dir.path() / "trajectory.csv").string() +
+                                    ":3: 3 fields, but the header has 2");
+  std::vector<std::string> drawn;
+  for (const auto& d : report.drawn) drawn.push_back(d.name);
+  EXPECT_THAT(drawn, ::testing::Contains("return_map_" + std::string(file_stem_max, 'q')));
+  EXPECT_THAT(drawn, ::testing::Contains("evolution_fitness"));
+  EXPECT_THAT(drawn, ::testing::Contains("bifurcation"));
+  for (const auto& d : report.drawn)
+    for (const auto& image : d.images) EXPECT_TRUE(test::png_size(image) || fs::file_size(image) > 0) << image;
 }
 
 TEST(PlotDirectory, NothingFoundIsAClearError) {
