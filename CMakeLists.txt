@@ -18,6 +18,12 @@ endif()
 
 # Bit-for-bit replay: no fused multiply-add contraction, no fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# CI builds with warnings as errors (scripts/setup turns this on when CI=true), so a warning fails
+# CI instead of piling up in a log nobody reads.
+option(PDW_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (-Werror)" OFF)
+if(PDW_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/Sanitizers.cmake)
 

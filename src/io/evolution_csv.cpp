@@ -18,7 +18,12 @@ std::string evolution_csv_header(const ga::GaState& state) {
   namespace column = schema::evolution;
   std::string h = std::string(column::generation) + "," + column::stage + "," + column::stage_name + "," + column::best +
                   "," + column::mean + ",std";
-  for (const auto& m : state.metric_names) h += "," + (column::best_metric + csv_field(m));
+  // Appends, not `"," + (a + b)`: g++ 12 raises a false -Wrestrict on that form (GCC PR 105651).
+  for (const auto& m : state.metric_names) {
+    h += ',';
+    h += column::best_metric;
+    h += csv_field(m);
+  }
   h += ",evaluations,total_evaluations,failures";
   for (const auto& o : state.outcome_names) h += ",outcome_" + csv_field(o);
   return h + ",advanced\n";

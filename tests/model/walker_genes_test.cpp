@@ -24,8 +24,11 @@ TEST(WalkerGenes, EachGeneWritesAndReadsItsOwnPlaceInTheWalker) {
     const Walker before = w;
     genes[i].in(w) = 100.0 + static_cast<double>(i);
     EXPECT_EQ(genes[i].of(w), 100.0 + static_cast<double>(i));
-    for (std::size_t j = 0; j < genes.size(); ++j)
-      if (j != i) EXPECT_EQ(genes[j].of(w), genes[j].of(before)) << genes[i].info.name << " changed " << genes[j].info.name;
+    for (std::size_t j = 0; j < genes.size(); ++j) {
+      if (j != i) {
+        EXPECT_EQ(genes[j].of(w), genes[j].of(before)) << genes[i].info.name << " changed " << genes[j].info.name;
+      }
+    }
   }
   Walker w;
   w.options.initial_push = 0.25;
