@@ -14,6 +14,7 @@ extern "C" {
 #include <system_error>
 #include <unistd.h>
 
+#include "core/exclusive_file.hpp"
 #include "core/interrupt_cleanup.hpp"
 
 namespace pdw::render {
@@ -115,8 +116,17 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const EncoderSetti
   av_dict_set(&options, "crf", std::to_string(s.crf).c_str(), 0);
 
   m.temp_path = partial_path_for(path);
+  // The partial file is made here, exclusively (a link planted under its name is removed, not
+  // followed), and libav opens it through its file protocol by name: "file:" so that a name with
+  // a colon ("x:y.mp4") is a file, never another protocol's URL.
+  try {
+    ::close(create_exclusively(m.temp_path));
+  } catch (const std::runtime_error& e) {
+    m.fail(e.what(), 0);
+  }
   m.cleanup.emplace(m.temp_path.native());
-  int r = avformat_alloc_output_context2(&m.format, nullptr, "mp4", m.temp_path.c_str());
+  const std::string url = "file:" + m.temp_path.string();
+  int r = avformat_alloc_output_context2(&m.format, nullptr, "mp4", url.c_str());
   if (r < 0 || !m.format) m.fail("no mp4 muxer", r);
   if (m.format->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   r = avcodec_open2(m.codec, x264, &options);
@@ -132,7 +142,7 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const EncoderSetti
   m.stream->avg_frame_rate = rate;
   for (const auto& [key, value] : metadata.tags) av_dict_set(&m.format->metadata, key.c_str(), value.c_str(), 0);
 
-  r = avio_open(&m.format->pb, m.temp_path.c_str(), AVIO_FLAG_WRITE);
+  r = avio_open(&m.format->pb, url.c_str(), AVIO_FLAG_WRITE);
   if (r < 0) m.fail("cannot write " + m.temp_path.string(), r);
   m.file_open = true;
   AVDictionary* mux = nullptr;
@@ -184,6 +194,7 @@ void VideoEncoder::finish() {
   std::error_code ec;
   std::filesystem::rename(m.temp_path, m.final_path, ec);
   if (ec) m.fail("cannot rename " + m.temp_path.string() + " to the final name: " + ec.message(), 0);
+  sync_folder(m.final_path.parent_path());
   m.finished = true;
 }
 

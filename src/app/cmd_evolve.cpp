@@ -20,9 +20,9 @@ void add_evolve(CLI::App& app) {
   cmd->add_option("--start-from", o->start_from,
                   "Walker file(s) whose genes, and mutated clones of them, make the first population (overrides walker.start_from)")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--resume", o->resume, "Continue from OUT/checkpoint.json (bit-identical to an uninterrupted run)");
+  pdw::app::add_run_folder_flags(*cmd, o->resume, o->force, "Continue from OUT/checkpoint.json (bit-identical to an uninterrupted run)");
   cmd->callback([o] {
-    const auto result = pdw::commands::evolve(*o, pdw::app::evolve_progress());
+    const auto result = pdw::app::with_run_folder_flags([&] { return pdw::commands::evolve(*o, pdw::app::evolve_progress()); });
     std::cout << "pdw evolve: " << result.verdict_line() << "\n";
   });
 }

@@ -17,7 +17,7 @@ void run_pipeline(const pdw::commands::RunRequest& request) {
   progress.note = pdw::app::note_printer("pdw run");
   progress.evolve = pdw::app::evolve_progress();
   progress.video = pdw::app::video_output();
-  const auto r = pdw::commands::run(request, progress);
+  const auto r = pdw::app::with_run_folder_flags([&] { return pdw::commands::run(request, progress); });
   namespace file = pdw::io::schema::file;
   std::cout << "pdw run: results in " << r.dir.string() << "/ (" << file::report_html << ", " << file::report_md << ", "
             << file::best_json << ", " << file::gait_mp4 << ", figures/)\n"
@@ -38,7 +38,7 @@ void add_run(CLI::App& app) {
   add_setting_flag(*cmd, "--analyse-steps", o->analyse_steps, steps_setting("Steps the analyser simulates"));
   add_setting_flag(*cmd, "--video-seconds", o->video_seconds, pdw::app::seconds_setting("Simulated time shown in gait.mp4"));
   cmd->add_option("--size", o->size, "Video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
-  cmd->add_flag("--resume", o->resume, "Continue an interrupted evolution from OUT/checkpoint.json");
+  pdw::app::add_run_folder_flags(*cmd, o->resume, o->force, "Continue an interrupted evolution from OUT/checkpoint.json");
   cmd->add_flag("--no-video", o->no_video, "Skip the MP4 and filmstrip");
   cmd->callback([o] { run_pipeline(*o); });
 }

@@ -93,6 +93,12 @@ CLI::Option* add_walker_input(CLI::App& command, WalkerInput& input, const std::
   return command.add_option(name, input.file, doc);
 }
 
+void add_run_folder_flags(CLI::App& command, bool& resume, bool& force, const std::string& resume_doc) {
+  auto* r = command.add_flag("--resume", resume, resume_doc);
+  command.add_flag("--force", force, "Replace the run already in OUT (without it or --resume, a folder holding a checkpoint is refused)")
+      ->excludes(r);
+}
+
 void add_sim_flags(CLI::App& command, SimSettings& sim, unsigned flags) {
   if (flags & dt_flag) add_setting_flag(command, "--dt", sim.dt, field_setting("sim.dt", "Integration step of the ODE walker"));
   if (flags & coulomb_friction_flag)

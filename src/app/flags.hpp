@@ -50,6 +50,22 @@ using commands::WalkerInput;
 void add_allow_out_of_range(CLI::App& command, bool& allow);
 CLI::Option* add_walker_input(CLI::App& command, WalkerInput& input, const std::string& name, const std::string& doc);
 
+// --resume (its help `resume_doc`) and --force, which exclude each other, for a command that
+// evolves into a folder: without either, a folder that holds a run is refused.
+void add_run_folder_flags(CLI::App& command, bool& resume, bool& force, const std::string& resume_doc);
+
+// `command()`'s result; a refusal of a folder that holds a run (commands::RunInFolder) says which
+// flags continue or replace it.
+template <class F>
+auto with_run_folder_flags(F&& command) {
+  try {
+    return command();
+  } catch (const commands::RunInFolder& e) {
+    throw commands::Failure(commands::Failure::Kind::bad_request,
+                            std::string(e.what()) + " (--resume continues it, --force replaces it)");
+  }
+}
+
 // The ODE walker's settings a command lets the user change.
 enum SimFlag : unsigned {
   dt_flag = 1,                // --dt: sim.dt

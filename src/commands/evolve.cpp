@@ -3,6 +3,7 @@
 #include "commands/failure.hpp"
 #include "evolve/experiment_fields.hpp"
 #include "io/experiment_config_toml.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_schema.hpp"
 #include "io/run_folder.hpp"
 #include "io/walker_file.hpp"
@@ -10,18 +11,33 @@
 
 namespace pdw::commands {
 
-evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out, bool resume,
-                                  const EvolveProgress& progress) {
+ExistingRun existing_run(bool resume, bool force) {
+  if (resume && force) bad_request("resume and force: a run is either continued or replaced, not both");
+  return resume ? ExistingRun::resume : force ? ExistingRun::replace : ExistingRun::refuse;
+}
+
+evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out,
+                                  ExistingRun existing, const EvolveProgress& progress) {
+  const io::FolderLock lock(out);
+  io::RunFolder folder(out);
+  folder.remove_stale_temporaries();  // what killed runs left
+  if (existing != ExistingRun::resume) {
+    const auto checkpoints = folder.checkpoints();
+    if (!checkpoints.empty() && existing == ExistingRun::refuse)
+      throw RunInFolder("'" + out.string() + "' holds an evolution run (" + checkpoints.front().string() +
+                        "): a fresh run would overwrite it; resume it, or replace it");
+    folder.clear_run();
+  }
   evolve::RunOptions options;
   options.evaluator = mpi::mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
-  io::RunFolder folder(out);
-  options.resume = resume;
+  options.resume = existing == ExistingRun::resume;
   options.on_generation = progress.on_generation;
   options.on_phase_end = progress.on_phase_end;
   return evolve::run_evolution(config, folder, options);
 }
 
 EvolveResult evolve(const EvolveRequest& r, const EvolveProgress& progress) {
+  const ExistingRun existing = existing_run(r.resume, r.force);
   EvolveResult result;
   evolve::ExperimentConfig& c = result.config = r.config.empty() ? evolve::paper_config() : io::load_experiment_config(r.config);
   try {
@@ -37,7 +53,7 @@ EvolveResult evolve(const EvolveRequest& r, const EvolveProgress& progress) {
       c.start_from.push_back({file, io::load_walker_file(file).walker});
     }
   }
-  result.outcome = evolve_into(c, r.out, r.resume, progress);
+  result.outcome = evolve_into(c, r.out, existing, progress);
   result.best = r.out / io::schema::file::best_json;
   return result;
 }

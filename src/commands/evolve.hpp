@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/failure.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_config.hpp"
 
@@ -24,6 +25,7 @@ struct EvolveRequest {
   std::vector<std::string> start_from;  // walker files that seed the first population (replace walker.start_from)
   std::filesystem::path out = "evolve-out";
   bool resume = false;                  // continue from out/checkpoint.json
+  bool force = false;                   // replace a run already in out (else a checkpoint there is refused)
 };
 
 // What an evolution says while it runs: after each generation, and at the end of each phase.
@@ -44,8 +46,25 @@ struct EvolveResult {
 // invalid, naming the flag; a bad config file or start walker fails as its reader says.
 EvolveResult evolve(const EvolveRequest& request, const EvolveProgress& progress = {});
 
-// `config`'s evolution in folder `out`, on the MPI ranks when under mpirun.
-evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out, bool resume,
-                                  const EvolveProgress& progress);
+// What a fresh evolution does with a run already in its folder.
+enum class ExistingRun {
+  refuse,   // RunInFolder when the folder holds a checkpoint
+  resume,   // continue it
+  replace,  // remove its files first (io::RunFolder::clear_run)
+};
+
+// Failure::bad_request when both are asked.
+ExistingRun existing_run(bool resume, bool force);
+
+// A fresh evolution asked of a folder that holds one (a checkpoint), neither resumed nor replaced.
+// A bad request; src/app names its flags.
+struct RunInFolder : Failure {
+  explicit RunInFolder(const std::string& message) : Failure(Kind::bad_request, message) {}
+};
+
+// `config`'s evolution in folder `out`, on the MPI ranks when under mpirun, with `out` locked
+// (io::FolderLock: io::FolderInUse when another pdw writes there).
+evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out,
+                                  ExistingRun existing, const EvolveProgress& progress);
 
 }  // namespace pdw::commands

@@ -11,6 +11,7 @@
 #include "evolve/winner.hpp"
 #include "io/certificate_json.hpp"
 #include "io/experiment_config_toml.hpp"
+#include "io/folder_lock.hpp"
 #include "io/gait_files.hpp"
 #include "io/output_schema.hpp"
 #include "io/shipped_assets.hpp"
@@ -106,12 +107,14 @@ std::string run_config_file(const std::string& config) {
 }
 
 RunResult run(const RunRequest& r, const RunProgress& p) {
+  const ExistingRun existing = existing_run(r.resume, r.force);
   const Job job = prepare(r);
+  const io::FolderLock lock(r.out);  // the whole pipeline: no other pdw writes here meanwhile
   RunResult result;
   result.dir = r.out;
   result.config = job.config_file;
   say_stage(p, 1, "evolve (" + result.config.string() + ")");
-  const auto evolved = evolve_into(job.config, r.out, r.resume, p.evolve);
+  const auto evolved = evolve_into(job.config, r.out, existing, p.evolve);
   const std::string best = (r.out / file::best_json).string();
   say_stage(p, 2, "analyse and certify the best walker: period, transient, Floquet multipliers, the exact model, other settings");
   io::RunResults& results = result.results = {{}, {}, evolved.walker, evolved.robust, {}};

@@ -24,6 +24,7 @@ struct RunRequest {
   double video_seconds = 30;          // simulated time shown in gait.mp4
   std::string size = "960x540";       // the video's WIDTHxHEIGHT
   bool resume = false;                // continue an interrupted evolution
+  bool force = false;                 // replace a run already in out (else a checkpoint there is refused)
   bool no_video = false;              // no MP4, no filmstrip
 };
 

@@ -1,5 +1,7 @@
 #include "io/run_folder.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -80,10 +82,25 @@ void RunFolder::save_generation(const std::string& phase, const ga::GaState& sta
   write_ga_checkpoint(dir / "checkpoint.json", state);
   write_file_atomically(dir / schema::file::evolution_csv, evolution_csv(state));
   if (!wall_seconds) return;
-  const bool new_timing = !fs::exists(dir / "timing.csv");
-  std::ofstream timing(dir / "timing.csv", std::ios::app);
-  if (new_timing) timing << "generation,wall_seconds\n";
-  timing << state.generation << "," << *wall_seconds << "\n";
+  // Rewritten whole, like every other file (a link planted under its name is replaced, not
+  // written through): the earlier generations' rows, then this one's.  Rows of this generation or
+  // later, left by a run killed between its timing and its checkpoint, are dropped.
+  std::string timing = "generation,wall_seconds\n";
+  if (state.generation > 0 && fs::is_regular_file(dir / "timing.csv")) {
+    std::istringstream rows(read_text(dir / "timing.csv"));
+    std::string row;
+    std::getline(rows, row);  // the header
+    while (std::getline(rows, row)) {
+      const auto comma = row.find(',');
+      if (comma == std::string::npos) continue;
+      std::size_t generation = 0;
+      const auto [end, ec] = std::from_chars(row.data(), row.data() + comma, generation);
+      if (ec == std::errc{} && end == row.data() + comma && generation < state.generation) timing += row + "\n";
+    }
+  }
+  std::ostringstream now;
+  now << state.generation << "," << *wall_seconds << "\n";
+  write_file_atomically(dir / "timing.csv", timing + now.str());
 }
 
 void RunFolder::save_winner(const std::string& phase, const evolve::Winner& winner, const ga::GaState& state,
@@ -109,6 +126,37 @@ void RunFolder::save_curriculum(const std::vector<evolve::CurriculumStep>& steps
 void RunFolder::promote_winner(const std::string& phase) {
   if (phase.empty()) return;
   write_file_atomically(dir_ / schema::file::best_json, read_text(folder(phase) / schema::file::best_json));  // a kill never leaves half a best.json
+}
+
+namespace {
+// The files of a run in DIR or in one phase folder (the header's list).
+const char* const run_files[] = {"checkpoint.json", "evolution.csv", "timing.csv", "best.json", "population.json", "config.json", "curriculum.csv"};
+}  // namespace
+
+std::vector<fs::path> RunFolder::checkpoints() const {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  if (fs::exists(dir_ / "checkpoint.json", ec)) found.push_back(dir_ / "checkpoint.json");
+  for (const auto& entry : fs::directory_iterator(dir_, ec))
+    if (entry.is_directory(ec) && fs::exists(entry.path() / "checkpoint.json", ec)) found.push_back(entry.path() / "checkpoint.json");
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+void RunFolder::clear_run() {
+  for (const fs::path& checkpoint : checkpoints()) {
+    const fs::path dir = checkpoint.parent_path();
+    for (const char* name : run_files) fs::remove(dir / name);
+    if (dir != dir_ && fs::is_empty(dir)) fs::remove(dir);
+  }
+  for (const char* name : run_files) fs::remove(dir_ / name);
+}
+
+void RunFolder::remove_stale_temporaries() const {
+  io::remove_stale_temporaries(dir_);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir_, ec))
+    if (entry.is_directory(ec)) io::remove_stale_temporaries(entry.path());
 }
 
 std::string RunFolder::checkpoint_name(const std::string& phase) const { return (folder(phase) / "checkpoint.json").string(); }

@@ -131,4 +131,23 @@ TEST(BadInput, AResumeWithOtherSettingsIsRefusedNamingThem) {
   EXPECT_EQ(further.code, 0) << further.output;
 }
 
+// A fresh run into a folder that holds one (probe 3 of issue 26): was accepted, replacing a
+// 150-generation checkpoint with generation 2; now refused with the flags that continue or
+// replace it, the run as it was.  pdw run likewise.
+TEST(BadInput, AFreshRunOverAFinishedOneIsRefusedUnlessResumedOrForced) {
+  const pdw_test::TestFolder dir;
+  const std::string out = " --out " + (dir / "run").string();
+  ASSERT_EQ(pdw("evolve --config " + tiny + out).code, 0);
+  const std::string checkpoint = pdw_test::read(dir / "run" / "checkpoint.json");
+  const std::string refused = "'" + (dir / "run").string() + "' holds an evolution run (" + (dir / "run" / "checkpoint.json").string() +
+                              "): a fresh run would overwrite it; resume it, or replace it (--resume continues it, --force replaces it)";
+  expect_refused("evolve --config " + tiny + out + " --seed 9", refused);
+  expect_refused("run --no-video --config " + tiny + out, refused);
+  EXPECT_EQ(pdw_test::read(dir / "run" / "checkpoint.json"), checkpoint);
+  EXPECT_NE(pdw("evolve --config " + tiny + out + " --resume --force").code, 0);
+  const CommandRun forced = pdw("evolve --config " + tiny + out + " --seed 9 --force");
+  EXPECT_EQ(forced.code, 0) << forced.output;
+  EXPECT_NE(pdw_test::read(dir / "run" / "checkpoint.json"), checkpoint);
+}
+
 }  // namespace

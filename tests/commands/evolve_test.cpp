@@ -4,7 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "commands_test_support.hpp"
+#include "io/folder_lock.hpp"
+#include "shared/file_text.hpp"
 #include "io/walker_file.hpp"
 #include "shared/test_folder.hpp"
 
@@ -46,6 +52,72 @@ TEST(EvolveCommand, AFieldItsKeyDoesNotAcceptIsRefusedNamingTheFlag) {
   r.fields = {{"ga.population", "--population", "0"}};
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { evolve(r); }, "--population = 0: expected a whole number in [2, 100000]"));
   EXPECT_FALSE(std::filesystem::exists(dir / "run" / "evolution.csv"));
+}
+
+// A fresh run into a folder that holds one is refused, naming its checkpoint, and leaves it as it
+// was; with force it replaces it (nothing of the old run left), and resume and force together
+// are a bad request.
+TEST(EvolveCommand, AFreshRunOnAFolderHoldingACheckpointIsRefusedUnlessForced) {
+  const pdw_test::TestFolder dir("pdw-commands-evolve-again");
+  EvolveRequest r;
+  r.config = pdw_test::tiny_toml;
+  r.fields = {{"ga.threads", "--threads", "1"}, {"ga.generations", "--generations", "2"}};
+  r.out = dir / "run";
+  evolve(r);
+  const std::string checkpoint = pdw_test::file_text(dir / "run" / "checkpoint.json");
+  std::filesystem::create_directories(dir / "run" / "slope-0.2");
+  std::ofstream(dir / "run" / "slope-0.2" / "checkpoint.json") << "{}";
+  r.fields.push_back({"ga.seed", "--seed", "9"});
+  try {
+    evolve(r);
+    FAIL() << "no error";
+  } catch (const pdw::commands::RunInFolder& e) {
+    EXPECT_EQ(std::string(e.what()), "'" + (dir / "run").string() + "' holds an evolution run (" +
+                                         (dir / "run" / "checkpoint.json").string() +
+                                         "): a fresh run would overwrite it; resume it, or replace it");
+    EXPECT_EQ(e.kind, pdw::commands::Failure::Kind::bad_request);
+  }
+  EXPECT_EQ(pdw_test::file_text(dir / "run" / "checkpoint.json"), checkpoint);
+  r.force = true;
+  r.resume = true;
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { evolve(r); }, "resume and force"));
+  r.resume = false;
+  const auto e = evolve(r);
+  EXPECT_EQ(e.config.seed, 9u);
+  EXPECT_NE(pdw_test::file_text(dir / "run" / "checkpoint.json"), checkpoint);
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "slope-0.2"));  // the old run's phase, gone
+}
+
+// Another process writing the folder: refused by its pid, nothing written.
+TEST(EvolveCommand, AFolderAnotherProcessHoldsIsRefusedNamingItsPid) {
+  const pdw_test::TestFolder dir("pdw-commands-evolve-locked");
+  int ready[2], done[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const pdw::io::FolderLock lock(dir / "run");
+    char c = 'x';
+    (void)!::write(ready[1], &c, 1);
+    (void)!::read(done[0], &c, 1);
+    ::_exit(0);
+  }
+  char c;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EvolveRequest r;
+  r.config = pdw_test::tiny_toml;
+  r.out = dir / "run";
+  try {
+    evolve(r);
+    ADD_FAILURE() << "no error";
+  } catch (const pdw::io::FolderInUse& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("'" + (dir / "run").string() + "' is in use by pid " + std::to_string(child), 0), 0u)
+        << e.what();
+  }
+  (void)!::write(done[1], &c, 1);
+  ::waitpid(child, nullptr, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "evolution.csv"));
+  for (int fd : {ready[0], ready[1], done[0], done[1]}) ::close(fd);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "io/ga_checkpoint.hpp"
 #include "io/walker_file.hpp"
@@ -29,7 +30,7 @@ ga::GaState small_state(std::size_t generation) {
   return s;
 }
 
-TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsAppended) {
+TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsCarriedOn) {
   const pdw_test::TestFolder scratch;
   const fs::path& dir = scratch.path();
   RunFolder folder(dir);
@@ -41,6 +42,48 @@ TEST(RunFolder, GenerationsGoToThePhasesFolderAndTimingIsAppended) {
   EXPECT_EQ(folder.load_checkpoint("slope-0.1")->generation, 1u);
   EXPECT_FALSE(folder.load_checkpoint(""));
   EXPECT_EQ(folder.checkpoint_name("slope-0.1"), (dir / "slope-0.1" / "checkpoint.json").string());
+}
+
+// timing.csv is written like every other file: a fresh run (generation 0) starts it anew, a
+// resume keeps the earlier generations' rows and drops any of its own generation or later (a run
+// killed between its timing row and its checkpoint), and a link under its name is replaced, its
+// target untouched.
+TEST(RunFolder, TimingIsRewrittenWholeNeverAppendedThroughALink) {
+  const pdw_test::TestFolder scratch;
+  const fs::path& dir = scratch.path();
+  RunFolder folder(dir);
+  folder.save_generation("", small_state(0), 0.5);
+  folder.save_generation("", small_state(1), 0.25);
+  folder.save_generation("", small_state(2), 0.125);
+  folder.save_generation("", small_state(2), 0.75);  // generation 2 again, after a kill
+  EXPECT_EQ(pdw_test::file_text(dir / "timing.csv"), "generation,wall_seconds\n0,0.5\n1,0.25\n2,0.75\n");
+  folder.save_generation("", small_state(0), 1.5);  // a fresh run
+  EXPECT_EQ(pdw_test::file_text(dir / "timing.csv"), "generation,wall_seconds\n0,1.5\n");
+  std::ofstream(dir / "victim.txt") << "precious";
+  fs::remove(dir / "timing.csv");
+  fs::create_symlink(dir / "victim.txt", dir / "timing.csv");
+  folder.save_generation("", small_state(1), 0.5);
+  EXPECT_FALSE(fs::is_symlink(dir / "timing.csv"));
+  EXPECT_EQ(pdw_test::file_text(dir / "victim.txt"), "precious");
+}
+
+// A run already in a folder is found by its checkpoints, in DIR and in phase folders, and
+// clear_run removes its files (and phase folders it empties), nothing else.
+TEST(RunFolder, ARunInTheFolderIsFoundAndClearedWithNothingElse) {
+  const pdw_test::TestFolder scratch;
+  const fs::path& dir = scratch.path();
+  RunFolder folder(dir);
+  EXPECT_TRUE(folder.checkpoints().empty());
+  folder.save_config(evolve::paper_config());
+  folder.save_generation("", small_state(1), 0.5);
+  folder.save_generation("slope-0.1", small_state(1), 0.5);
+  std::ofstream(dir / "notes.txt") << "mine";
+  EXPECT_EQ(folder.checkpoints(), (std::vector<fs::path>{dir / "checkpoint.json", dir / "slope-0.1" / "checkpoint.json"}));
+  folder.clear_run();
+  EXPECT_TRUE(folder.checkpoints().empty());
+  for (const char* f : {"checkpoint.json", "evolution.csv", "timing.csv", "config.json", "slope-0.1"})
+    EXPECT_FALSE(fs::exists(dir / f)) << f;
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
 }
 
 TEST(RunFolder, TheWinnersReportSaysHowItWasChosenAndPromotingCopiesIt) {
