@@ -7,6 +7,7 @@
 
 #include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/json_numbers.hpp"
 #include "io/output_schema.hpp"
 
@@ -82,7 +83,7 @@ std::string basin_summary(const evolve::Basin& b) {
 
 void write_basin_files(const std::filesystem::path& dir, const evolve::Basin& basin, const evolve::BasinSettings& settings,
                        const nlohmann::json& source) {
-  std::filesystem::create_directories(dir);
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::basin_csv, basin_csv(basin));
   write_file_atomically(dir / schema::file::basin_json, basin_json(basin, settings, source).dump(2) + "\n");
 }

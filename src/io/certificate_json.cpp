@@ -1,6 +1,7 @@
 #include "io/certificate_json.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/json_numbers.hpp"
 #include "io/output_schema.hpp"
 
@@ -97,7 +98,7 @@ nlohmann::json certificate_json(const evolve::Certificate& c) {
 }
 
 void write_certificate(const std::filesystem::path& dir, const evolve::Certificate& certificate) {
-  std::filesystem::create_directories(dir);
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::certificate_json, certificate_json(certificate).dump(2) + "\n");
 }
 

@@ -6,6 +6,7 @@
 #include "core/number_text.hpp"
 #include "io/analysis_settings_json.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/json_numbers.hpp"
 #include "io/output_schema.hpp"
 #include "io/sim_settings_json.hpp"
@@ -163,7 +164,7 @@ std::string crosscheck_table(const std::vector<NamedCrosscheck>& walkers) {
 
 void write_crosscheck_files(const std::filesystem::path& dir, const std::vector<NamedCrosscheck>& walkers,
                             const evolve::CrosscheckSettings& settings) {
-  std::filesystem::create_directories(dir);
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::crosscheck_json, crosscheck_json(walkers, settings).dump(2) + "\n");
   write_file_atomically(dir / schema::file::crosscheck_csv, crosscheck_csv(walkers));
 }

@@ -6,6 +6,7 @@
 
 #include "analysis/verdict.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/analysis_settings_json.hpp"
@@ -229,7 +230,7 @@ std::string roughness_table(const analysis::RoughnessProbe& p, const std::vector
 }
 
 void write_gait_files(const std::filesystem::path& dir, const analysis::GaitAnalysis& report, const json& source) {
-  std::filesystem::create_directories(dir);
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::gait_json, gait_json(report, source).dump(2) + "\n");
   write_file_atomically(dir / schema::file::return_map_csv, return_map_csv(report));
 }

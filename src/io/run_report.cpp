@@ -7,6 +7,7 @@
 #include "analysis/verdict.hpp"
 #include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_schema.hpp"
 
 namespace pdw::io {
@@ -155,6 +156,7 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
 }
 
 void write_run_report(const RunResults& results, const fs::path& dir) {
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::report_md, report_markdown(results, dir));
   write_file_atomically(dir / schema::file::report_html, report_html(results, dir));
 }

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/sim_settings_json.hpp"
@@ -108,6 +109,7 @@ std::string simulation_line(const std::string& outcome, int steps, double time, 
 }
 
 void write_simulation(const std::filesystem::path& dir, const SimResult& r, const nlohmann::json& summary) {
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::trajectory_csv, trajectory_csv(r.samples));
   write_file_atomically(dir / schema::file::events_csv, events_csv(r.events));
   write_file_atomically(dir / schema::file::summary_json, summary.dump(2) + "\n");

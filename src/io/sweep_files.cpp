@@ -7,6 +7,7 @@
 
 #include "analysis/simplest_walker.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "io/output_schema.hpp"
 #include "core/number_text.hpp"
 #include "io/analysis_settings_json.hpp"
@@ -257,7 +258,7 @@ std::string sweep_csv(const analysis::SweepResult& r, const std::vector<std::str
 
 void write_sweep_files(const std::filesystem::path& dir, const analysis::SweepResult& result,
                         const analysis::SweepSettings& settings, const SweepContext& context) {
-  std::filesystem::create_directories(dir);
+  const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
   write_file_atomically(dir / schema::file::sweep_json, sweep_json(result, settings, context).dump(1) + "\n");
   write_file_atomically(dir / schema::file::sweep_csv, sweep_csv(result, context.coordinates));
 }

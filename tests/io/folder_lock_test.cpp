@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "io/certificate_json.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw::io {
@@ -71,6 +72,27 @@ TEST(FolderLock, TheLockGoesWithAKilledHolder) {
   EXPECT_NO_THROW(FolderLock{dir});
   ::close(ready[0]);
   ::close(ready[1]);
+}
+
+// The writers of the commands' outputs take the lock too: a folder another process holds is
+// refused before a file is written.
+TEST(FolderLock, TheOutputWritersTakeIt) {
+  const pdw_test::TestFolder scratch;
+  const auto dir = scratch / "out";
+  const FolderLock lock(dir);
+  const pid_t me = ::getpid();
+  EXPECT_EQ(in_child([&] {
+              try {
+                write_certificate(dir, evolve::Certificate{});
+              } catch (const FolderInUse& e) {
+                return std::string(e.what()).find("in use by pid " + std::to_string(me)) != std::string::npos;
+              }
+              return false;
+            }),
+            0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "certificate.json"));
+  write_certificate(dir, evolve::Certificate{});  // the holder itself writes
+  EXPECT_TRUE(std::filesystem::exists(dir / "certificate.json"));
 }
 
 TEST(FolderLock, ALinkPlantedAsTheLockFileIsRefused) {

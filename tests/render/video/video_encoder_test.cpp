@@ -56,6 +56,28 @@ TEST(VideoEncoder, WritesPlayableH264WithTheExactFrameCountSizeAndDuration) {
   EXPECT_EQ(probe.metadata.at("pdw_steps"), "3");
 }
 
+// A name with a colon is a file, not a libav URL ("x:y.mp4" was "Protocol not found"), and a link
+// planted under the partial file's name is removed, never written through: its target keeps its
+// content, and the video lands under its own name.
+TEST(VideoEncoder, AColonInTheNameIsAFileAndAPlantedLinkIsNotFollowed) {
+  const Folder folder("pdw-render-test-names");
+  const fs::path& dir = folder.path();
+  const fs::path out = dir / "x:y.mp4";
+  std::FILE* victim = std::fopen((dir / "victim").c_str(), "w");
+  std::fputs("precious", victim);
+  std::fclose(victim);
+  fs::create_symlink(dir / "victim", partial_path_for(out));
+  {
+    VideoEncoder enc(out, {32, 32, 30.0, "ultrafast", 23}, {});
+    for (int i = 0; i < 3; ++i) enc.add_frame(gradient(32, 32, i).data());
+    enc.finish();
+  }
+  EXPECT_EQ(fs::file_size(dir / "victim"), 8u);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(partial_path_for(out))));
+  fs::copy_file(out, dir / "plain.mp4");  // the probe opens by URL too
+  EXPECT_EQ(testing::probe_mp4(dir / "plain.mp4").decoded_frames, 3);
+}
+
 TEST(VideoEncoder, FaststartPutsTheIndexBeforeTheData) {
   const Folder folder("pdw-render-test-faststart");
   const fs::path& dir = folder.path();
