@@ -53,11 +53,16 @@ evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& pat
   json j;
   try {
     text = read_input_file(path, kMaxConfigBytes, "config");
-    if (path.extension() != ".json") return parse_experiment_config(text, path.string());
-    j = parse_json_input(text);
+    j = path.extension() == ".json" ? parse_json_input(text) : toml_as_json(text, path.string());
   } catch (const InputError& e) {
     throw std::runtime_error("config '" + path.string() + "': " + e.what());
   }
+  // A config that sets nothing would run the paper's full experiment (300 generations at slope
+  // 0.2974) without a word: an empty file given by mistake is more likely than that wish.
+  if (j.is_object() && j.empty())
+    throw std::runtime_error("config '" + path.string() +
+                             "' sets no key (it is empty or only comments); the paper's full experiment is "
+                             "assets/configs/paper.toml, every key at the paper's value");
   return experiment_config_from_json(j, path.string(), path.parent_path());
 }
 

@@ -78,6 +78,10 @@ std::string read_input_file(const fs::path& path, std::size_t max_bytes, std::st
 }
 
 json parse_json_input(std::string_view text) {
+  // The JSON parser stops at a NUL byte as at the end of the input, so `{...}\0garbage` would
+  // read as valid; JSON text holds no NUL (RFC 8259: control characters only escaped).
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+    throw InputError("not valid JSON: a NUL byte at offset " + std::to_string(nul) + " (JSON is text)");
   try {
     return json::parse(text, Checker{});
   } catch (const InputError&) {

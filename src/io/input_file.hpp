@@ -33,8 +33,9 @@ inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
 // ("walker file") in the size message.
 std::string read_input_file(const std::filesystem::path& path, std::size_t max_bytes, std::string_view format);
 
-// Parses `text` as JSON.  Throws InputError "not valid JSON: ...", "nested deeper than 64 levels"
-// or "duplicate key 'genes.theta'".
+// Parses `text` as JSON, all of it: anything after the value but whitespace, a NUL byte too, is
+// refused.  Throws InputError "not valid JSON: ...", "nested deeper than 64 levels" or
+// "duplicate key 'genes.theta'".
 nlohmann::json parse_json_input(std::string_view text);
 
 }  // namespace pdw::io
