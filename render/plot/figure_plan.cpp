@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "io/output_schema.hpp"
@@ -40,6 +41,29 @@ class Names {
  private:
   std::set<std::string> used_;
 };
+
+// The hip height over the last readable_steps steps (from the heel strike that starts them to the
+// end of the samples), the heel strikes in it marked; the whole walk when it is no longer.
+HipHeightData last_steps_of_hip_height(const std::vector<double>& t, const std::vector<double>& height,
+                                       const std::vector<double>& strikes) {
+  HipHeightData d;
+  const bool long_walk = strikes.size() > readable_steps;
+  const double from = long_walk ? strikes[strikes.size() - 1 - readable_steps] : -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < from) continue;
+    d.time.push_back(t[k]);
+    d.height.push_back(height[k]);
+  }
+  if (d.time.empty()) return {t, height, {}, {}, {}};  // strikes past the samples: draw them all
+  for (double s : strikes) {
+    if (s < from) continue;
+    d.strike_time.push_back(s);
+    d.strike_height.push_back(interpolate(t, height, s));
+  }
+  if (long_walk)
+    d.window = "the last " + std::to_string(readable_steps) + " of " + std::to_string(strikes.size()) + " steps";
+  return d;
+}
 
 struct Planner {
   const PlotInputs& in;
@@ -144,11 +168,7 @@ struct Planner {
 
     // Hip height is measured along the slope normal: z in the simulation's world frame.
     if (table.has(trajectory::hip_height) && any_finite(table.numbers(trajectory::hip_height))) {
-      HipHeightData d{t, table.numbers(trajectory::hip_height), {}, {}};
-      for (double s : strikes) {
-        d.strike_time.push_back(s);
-        d.strike_height.push_back(interpolate(d.time, d.height, s));
-      }
+      HipHeightData d = last_steps_of_hip_height(t, table.numbers(trajectory::hip_height), strikes);
       plan.figures.push_back(hip_height_figure(names.take("hip_height"), d, options));
     } else {
       warn(src + ": no column 'hip_z' (or no finite value in it): no hip height figure");

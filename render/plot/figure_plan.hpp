@@ -8,7 +8,7 @@
 //
 //   gait.json + return_map.csv  -> return_map_period, return_map_<coordinate> ...
 //   gait.json                   -> step_period, step_length
-//   trajectory.csv (+events.csv, gait.json) -> hip_height, phase_hip, phase_knees
+//   trajectory.csv (+events.csv, gait.json) -> hip_height (the last readable_steps), phase_hip, phase_knees
 //   evolution.csv               -> evolution_fitness, evolution_steps
 //     (columns generation, stage [+ stage_name], best, mean, best_steps)
 //   sweep.json                  -> bifurcation (step period), bifurcation_<first coordinate>, multipliers
@@ -43,6 +43,10 @@ struct FigurePlan {
   // the header has 3"): a bad input fails only the figures drawn from it.
   std::vector<std::string> failures;
 };
+
+// A figure against time draws at most this many steps: over 300 steps a curve of one step's
+// shape is a solid block at any figure size.  A longer walk is drawn as its last readable_steps.
+inline constexpr std::size_t readable_steps = 10;
 
 FigurePlan plan_figures(const PlotInputs& inputs, const FigureOptions& options);
 

@@ -21,7 +21,7 @@ Figure hip_height_figure(const std::string& name, const HipHeightData& data,
     throw std::invalid_argument("hip height figure '" + name + "': no samples or lengths differ");
   }
   FigureBuilder b(name, "hip height against time", options);
-  b.title("Hip height");
+  b.title(data.window.empty() ? "Hip height" : "Hip height: " + data.window);
   b.xlabel("time");
   b.ylabel("hip height above the slope");
   b.command("set key outside right top vertical box Left reverse width 2");

@@ -16,6 +16,7 @@ struct HipHeightData {
   std::vector<double> height;      // along the slope normal, same length
   std::vector<double> strike_time;    // heel strikes
   std::vector<double> strike_height;  // hip height at each strike, same length
+  std::string window;                 // what part of the walk this is ("the last 10 of 300 steps"), or empty
 };
 
 // Throws std::invalid_argument when there are no samples or lengths differ.

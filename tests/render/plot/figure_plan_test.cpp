@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "plot_test_support.hpp"
 #include "render/plot/csv_table.hpp"
@@ -77,6 +80,58 @@ TEST(PlanFigures, HeelStrikesAreMarkedAtTheInterpolatedHipHeight) {
   const double h = interpolate(traj.numbers("t"), traj.numbers("hip_z"), 0.3);
   EXPECT_THAT(figure(plan, "hip_height").data, HasSubstr("heel strikes: t hip_height\n0.05 "));
   EXPECT_THAT(figure(plan, "hip_height").data, HasSubstr("\n0.3 " + number(h) + "\n"));
+}
+
+// The plotted time range of a figure against time: the first column of its first data block.
+std::pair<double, double> plotted_time(const Figure& f) {
+  std::istringstream rows(f.data);
+  std::string row;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  while (std::getline(rows, row) && !(row.empty() && lo <= hi)) {
+    if (row.empty() || row[0] == '#') continue;
+    const double t = std::stod(row);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  return {lo, hi};
+}
+
+// pdw run's 300-step walk drew its hip height as one solid block (1,300 time units of 300 steps):
+// no figure against time draws more than readable_steps steps, whatever the walk's length, and
+// says which part of the walk it is.
+TEST(PlanFigures, NoFigureAgainstTimeDrawsMoreThanAReadableNumberOfSteps) {
+  const double period = 4.3;  // of the main job's walker
+  std::ostringstream traj, events;
+  traj << "t,hip_z\n";
+  events << "t,kind\n";
+  for (int k = 0; k <= 300 * 43; ++k) {
+    const double t = 0.1 * k;
+    traj << t << "," << 1.6 + 0.07 * std::fabs(std::sin(M_PI * t / period)) << "\n";
+  }
+  for (int n = 1; n <= 300; ++n) events << n * period << ",heel_strike\n";
+  PlotInputs in;
+  in.trajectory_csv = SourceText{"trajectory.csv", traj.str()};
+  in.events_csv = SourceText{"events.csv", events.str()};
+  const FigurePlan plan = plan_figures(in, FigureOptions{});
+  int against_time = 0;
+  for (const Figure& f : plan.figures) {
+    if (f.script.find("set xlabel 'time'") == std::string::npos) continue;
+    ++against_time;
+    const auto [from, to] = plotted_time(f);
+    EXPECT_LE((to - from) / period, readable_steps + 1.0) << f.name << " draws " << from << " .. " << to;
+    EXPECT_GE((to - from) / period, readable_steps - 1.0) << f.name;
+    EXPECT_THAT(f.script, HasSubstr("the last 10 of 300 steps")) << f.name;
+  }
+  EXPECT_EQ(against_time, 1);  // hip_height
+  // A walk of readable_steps or fewer is drawn whole, without a window in its title.
+  std::ostringstream short_traj;
+  short_traj << "t,hip_z\n0,1.6\n4,1.67\n8.6,1.6\n";
+  in.trajectory_csv = SourceText{"trajectory.csv", short_traj.str()};
+  in.events_csv = SourceText{"events.csv", "t,kind\n4.3,heel_strike\n8.6,heel_strike\n"};
+  const FigurePlan short_plan = plan_figures(in, FigureOptions{});
+  const Figure& whole = figure(short_plan, "hip_height");
+  EXPECT_EQ(plotted_time(whole), (std::pair<double, double>{0, 8.6}));
+  EXPECT_THAT(whole.script, HasSubstr("set title 'Hip height'"));
 }
 
 TEST(PlanFigures, LimitCycleStartsAtTheHeelStrikeThatEndsTheTransient) {

@@ -10,14 +10,14 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 TEST(HipHeightFigure, SamplesAndHeelStrikesAreSeparateBlocks) {
-  const Figure f = hip_height_figure("hip_height", {{0, 0.1, 0.2}, {0.9, 0.91, 0.9}, {0.1}, {0.91}}, FigureOptions{});
+  const Figure f = hip_height_figure("hip_height", {{0, 0.1, 0.2}, {0.9, 0.91, 0.9}, {0.1}, {0.91}, {}}, FigureOptions{});
   EXPECT_EQ(f.data, "# index 0: t hip_height\n0 0.9\n0.1 0.91\n0.2 0.9\n\n\n"
                     "# index 1: heel strikes: t hip_height\n0.1 0.91\n");
   EXPECT_THAT(f.script, HasSubstr("title 'heel strike (1)'"));
   EXPECT_THAT(f.script, HasSubstr("set xlabel 'time'"));
-  const Figure g = hip_height_figure("h", {{0}, {0.9}, {}, {}}, FigureOptions{});
+  const Figure g = hip_height_figure("h", {{0}, {0.9}, {}, {}, {}}, FigureOptions{});
   EXPECT_THAT(g.script, Not(HasSubstr("heel strike")));
-  EXPECT_THROW(hip_height_figure("h", {{0, 1}, {0.9}, {}, {}}, FigureOptions{}), std::invalid_argument);
+  EXPECT_THROW(hip_height_figure("h", {{0, 1}, {0.9}, {}, {}, {}}, FigureOptions{}), std::invalid_argument);
 }
 
 TEST(PhasePortraitFigure, SplitsEachCurveAtTheCycleStartAndJoinsTheParts) {
