@@ -1,5 +1,6 @@
 #include "render/plot/evolution_figures.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "render/plot/figure_builder.hpp"
@@ -9,6 +10,7 @@ namespace pdw::plot {
 namespace {
 
 const char* const kColours[] = {"#3182bd", "#e6550d", "#31a354", "#756bb1"};
+constexpr int kLabelRows = 3;
 
 }  // namespace
 
@@ -36,19 +38,25 @@ Figure generation_figure(const std::string& name, const GenerationData& data,
   // One curve is named by the y label; a key only tells several apart.
   b.command(data.curves.size() > 1 ? "set key outside right top vertical box Left reverse width 2" : "unset key");
   b.command("set autoscale xfix");
-  b.command("set offsets graph 0.01, graph 0.01, graph 0.1, graph 0.02");
+  const auto boundaries = stage_boundaries(data.generation, data.stage);
+  // Stage labels on three rows in turn, so that the names of stages a few generations apart do
+  // not print over each other; room above the curves for as many rows as there are labels.
+  const std::size_t rows = std::min<std::size_t>(boundaries.size() + 1, kLabelRows);
+  b.command("set offsets graph 0.01, graph 0.01, graph " + number(static_cast<double>(5 + 6 * rows) / 100) + ", graph 0.02");
+  const auto label_height = [](int tag) { return number(static_cast<double>(96 - 6 * ((tag - 1) % kLabelRows)) / 100); };
   // Generations are whole numbers: no tic between two of them.
   if (data.generation.back() - data.generation.front() <= 10) b.command("set xtics 1");
   int tag = 1;
   if (!data.stage.empty()) {
-    b.command("set label " + std::to_string(tag++) + " " + quoted("stage " + data.stage.front()) +
-              " at " + number(data.generation.front()) + ", graph 0.96 offset 0.5,0 textcolor rgb '#636363'");
+    b.command("set label " + std::to_string(tag) + " " + quoted("stage " + data.stage.front()) + " at " +
+              number(data.generation.front()) + ", graph " + label_height(tag) + " offset 0.5,0 textcolor rgb '#636363'");
+    ++tag;
   }
-  for (const auto& boundary : stage_boundaries(data.generation, data.stage)) {
+  for (const auto& boundary : boundaries) {
     b.command("set arrow " + std::to_string(tag) + " from " + number(boundary.at) + ", graph 0 to " +
               number(boundary.at) + ", graph 1 nohead dashtype 2 linecolor rgb '#636363'");
     b.command("set label " + std::to_string(tag) + " " + quoted("stage " + boundary.stage) + " at " +
-              number(boundary.at) + ", graph 0.96 offset 0.5,0 textcolor rgb '#636363'");
+              number(boundary.at) + ", graph " + label_height(tag) + " offset 0.5,0 textcolor rgb '#636363'");
     ++tag;
   }
   for (std::size_t c = 0; c < data.curves.size(); ++c) {

@@ -28,7 +28,8 @@ TEST(GenerationFigure, OneBlockPerCurveAndALineAtEachStageBoundary) {
                     "# index 1: generation mean\n0 0.5\n1 1\n2 1.5\n");
   EXPECT_THAT(f.script, HasSubstr("set label 1 'stage a' at 0, graph 0.96"));
   EXPECT_THAT(f.script, HasSubstr("set arrow 2 from 1.5, graph 0 to 1.5, graph 1 nohead"));
-  EXPECT_THAT(f.script, HasSubstr("set label 2 'stage b&c' at 1.5, graph 0.96"));
+  // The next label one row down, so that stages a few generations apart do not print over each other.
+  EXPECT_THAT(f.script, HasSubstr("set label 2 'stage b&c' at 1.5, graph 0.9 "));
   EXPECT_THAT(f.script, HasSubstr("title 'best'"));
   EXPECT_THAT(f.script, HasSubstr("title 'mean'"));
   EXPECT_THAT(f.script, HasSubstr("set key outside right top"));
