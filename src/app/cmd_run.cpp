@@ -20,7 +20,7 @@ void run_pipeline(const pdw::commands::RunRequest& request) {
   const auto r = pdw::app::with_run_folder_flags([&] { return pdw::commands::run(request, progress); });
   namespace file = pdw::io::schema::file;
   std::cout << "pdw run: results in " << r.dir.string() << "/ (" << file::report_html << ", " << file::report_md << ", "
-            << file::best_json << ", " << file::gait_mp4 << ", figures/)\n"
+            << file::best_json << (request.no_video ? "" : std::string(", ") + file::gait_mp4) << ", figures/)\n"
             << "pdw run: the best walker " << r.verdict_line << "\n";
 }
 

@@ -65,4 +65,31 @@ TEST(PdwRun, EveryFlagIsCheckedBeforeTheFirstStage) {
   fs::remove_all(out);
 }
 
+// Names the hostile probe of issue 26 gave: a stage named "walk\nfast" lost the figures and the
+// report (the plots' CSV reader split its quoted line break), and a folder named run:1 failed as a
+// libav URL.  Both now give every output; and --no-video lists no gait.mp4.
+TEST(PdwRun, ALineBreakInAStageNameAndAColonInTheFolderStillGiveTheReport) {
+  const fs::path dir = pdw_test::scratch("pdw_run_names");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string config = read(std::string(PDW_SOURCE_ROOT) + "/tests/app/tiny.toml");
+  config.replace(config.find("name = \"walk\""), 13, "name = \"walk\\nfast\"");
+  std::ofstream(dir / "names.toml") << config;
+  const fs::path out = dir / "run:1";  // given as the relative run:1, which reads as a URL of protocol 'run'
+  const std::string log = (dir / "run.log").string();
+  const std::string cmd = "cd " + dir.string() + " && " + PDW_BINARY + " run --config names.toml --out run:1" +
+                          " --steps 6 --analyse-steps 8 --video-seconds 1 --size 320x180 > " + log + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read(log);
+  EXPECT_EQ(read(log).find("figure failed"), std::string::npos) << read(log);
+  for (const char* f : {"report.html", "report.md", "gait.mp4", "figures/evolution_fitness.png", "figures/evolution_steps.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << read(log);
+  EXPECT_NE(read(out / "evolution.csv").find("\"walk\nfast\""), std::string::npos);
+  const auto plain = pdw_test::pdw("run --no-video --config " + (dir / "names.toml").string() + " --out " + (dir / "plain").string() +
+                                   " --steps 6 --analyse-steps 8");
+  EXPECT_EQ(plain.code, 0) << plain.output;
+  EXPECT_NE(plain.output.find("pdw run: results in"), std::string::npos) << plain.output;
+  EXPECT_EQ(plain.output.find("gait.mp4"), std::string::npos) << plain.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
