@@ -6,7 +6,12 @@
 namespace pdw::io {
 
 namespace {
-std::string csv_field(const std::string& s) {
+// A cell of text as a CSV field (RFC 4180: the whole cell quoted when it holds a comma, a quote
+// or a line break).  Text a spreadsheet would run as a formula (starting with = + - @, a tab or a
+// CR: OWASP's list for CSV injection) gets a leading apostrophe, which spreadsheets show as text.
+std::string csv_field(const std::string& text) {
+  const bool formula = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos;
+  const std::string s = formula ? "'" + text : text;
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -19,13 +24,16 @@ std::string evolution_csv_header(const ga::GaState& state) {
   std::string h = std::string(column::generation) + "," + column::stage + "," + column::stage_name + "," + column::best +
                   "," + column::mean + ",std";
   // Appends, not `"," + (a + b)`: g++ 12 raises a false -Wrestrict on that form (GCC PR 105651).
+  // A prefixed column is one cell: quoted whole when its name needs it.
   for (const auto& m : state.metric_names) {
     h += ',';
-    h += column::best_metric;
-    h += csv_field(m);
+    h += csv_field(column::best_metric + m);
   }
   h += ",evaluations,total_evaluations,failures";
-  for (const auto& o : state.outcome_names) h += ",outcome_" + csv_field(o);
+  for (const auto& o : state.outcome_names) {
+    h += ',';
+    h += csv_field("outcome_" + o);
+  }
   return h + ",advanced\n";
 }
 

@@ -36,6 +36,29 @@ TEST(EvolutionCsv, HeaderAndRowsAreExactAndDeterministic) {
             "12,1,\"two, steps\",0.10000000000000001,-inf,nan,9,3.25,81,1081,2,60,38,2,1\n");
 }
 
+// A stage name a spreadsheet would run as a formula is written as text (a leading apostrophe); a
+// name with a line break or a comma is quoted, a prefixed column's whole cell (RFC 4180: it was
+// best_"a,b").
+TEST(EvolutionCsv, NamesThatReadAsFormulasAreWrittenAsText) {
+  ga::GaState state;
+  state.metric_names = {"=steps", "a,b"};
+  state.outcome_names = {"walking"};
+  ga::GenerationStats row;
+  row.stage_name = "=HYPERLINK(\"http://x\")";
+  row.best_metrics = {1, 2};
+  row.outcome_counts = {1};
+  state.history = {row};
+  row.stage_name = "walk\nfast";
+  state.history.push_back(row);
+  row.stage_name = "@SUM(A1)";
+  state.history.push_back(row);
+  const std::string csv = evolution_csv(state);
+  EXPECT_EQ(csv.rfind("generation,stage,stage_name,best,mean,std,best_=steps,\"best_a,b\",evaluations,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\n0,0,\"'=HYPERLINK(\"\"http://x\"\")\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,0,\"walk\nfast\","), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,0,'@SUM(A1),"), std::string::npos) << csv;
+}
+
 TEST(EvolutionCsv, SameRunSameCsvWhateverTheThreads) {
   ga::testing::Rastrigin p(4);
   ga::GaSettings s;
