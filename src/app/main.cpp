@@ -7,6 +7,7 @@
 #include "app/command_registry.hpp"
 #include "commands/failure.hpp"
 #include "core/version.hpp"
+#include "core/printable_text.hpp"
 #include "io/interrupt_cleanup.hpp"
 #include "io/shipped_assets.hpp"
 #include "mpi/walker/mpi_launch.hpp"
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   try {
     mpi.emplace(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "pdw: error: " << e.what() << "\n";
+    std::cerr << "pdw: error: " << pdw::escape_controls(e.what(), "\n") << "\n";
     return 2;
   }
   if (mpi->serves()) return mpi->serve();  // a worker rank under mpirun: rank 0 runs the command
@@ -34,13 +35,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const pdw::app::CommandFailed& e) {
-    std::cerr << "pdw: " << e.what() << "\n";
+    std::cerr << "pdw: " << pdw::escape_controls(e.what(), "\n") << "\n";
     return e.code;
   } catch (const pdw::commands::Failure& e) {  // a bad request exits 2, work that did not succeed 1
-    std::cerr << "pdw: " << e.what() << "\n";
+    std::cerr << "pdw: " << pdw::escape_controls(e.what(), "\n") << "\n";
     return e.kind == pdw::commands::Failure::Kind::bad_request ? 2 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "pdw: error: " << e.what() << "\n";
+    std::cerr << "pdw: error: " << pdw::escape_controls(e.what(), "\n") << "\n";
     return 2;
   }
   return 0;

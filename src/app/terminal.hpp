@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands/evolve.hpp"
+#include "core/printable_text.hpp"
 #include "commands/request.hpp"
 #include "commands/video.hpp"
 
@@ -19,8 +20,11 @@ namespace pdw::app {
 
 // A command's notes (commands/request.hpp) as "PREFIX: NOTE" lines on stderr, as they come (no
 // prefix: the note alone).
+// Control characters from names are escaped (core/printable_text.hpp), line breaks kept.
 inline commands::Note note_printer(const std::string& prefix) {
-  return [prefix](const std::string& line) { std::cerr << prefix << (prefix.empty() ? "" : ": ") << line << "\n"; };
+  return [prefix](const std::string& line) {
+    std::cerr << prefix << (prefix.empty() ? "" : ": ") << escape_controls(line, "\n") << "\n";
+  };
 }
 
 // "PREFIX: warning: W" on stderr for each warning, as note_printer says it.
@@ -39,7 +43,8 @@ inline std::string file_list(const std::vector<std::filesystem::path>& files) {
 class Progress {
  public:
   explicit Progress(std::FILE* out = stderr) : out_(out), tty_(::isatty(fileno(out)) != 0) {}
-  void update(const std::string& line) {
+  void update(const std::string& text) {
+    const std::string line = escape_controls(text);  // one line, whatever a stage name holds
     if (tty_) std::fprintf(out_, "\r\033[K%s", line.c_str());
     else std::fprintf(out_, "%s\n", line.c_str());
     std::fflush(out_);

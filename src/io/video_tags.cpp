@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/number_text.hpp"
+#include "core/printable_text.hpp"
 
 namespace pdw::io {
 namespace {
@@ -16,16 +17,19 @@ std::string tag_number(double v) { return significant_text(v, 10); }
 VideoTags gait_video_tags(const std::string& walker_path, const VideoTags& parameters, const std::string& summary,
                           const VideoGait& r, const std::string& render) {
   VideoTags tags;
-  auto tag = [&](const std::string& k, const std::string& v) { tags.emplace_back(k, v); };
-  tag("title", "pdw gait: " + std::filesystem::path(walker_path).filename().string());
-  tags.insert(tags.end(), parameters.begin(), parameters.end());
+  // Names reach every player as typed: control characters escaped (core/printable_text.hpp).
+  auto tag = [&](const std::string& k, const std::string& v) { tags.emplace_back(k, escape_controls(v)); };
+  // The walker by its file name only: a path would tell whoever gets the video where it was made.
+  const std::string walker_name = std::filesystem::path(walker_path).filename().string();
+  tag("title", "pdw gait: " + walker_name);
+  for (const auto& [k, v] : parameters) tag(k, v);
   tag("pdw_outcome", r.outcome);
   tag("pdw_steps", std::to_string(r.steps));
   tag("pdw_distance", tag_number(r.distance));
   tag("pdw_sim_time", tag_number(r.time));
   tag("pdw_render", render);
   std::ostringstream comment;
-  comment << "pdw walker " << walker_path << ": " << summary << "; gait: " << r.outcome << ", " << r.steps
+  comment << "pdw walker " << walker_name << ": " << summary << "; gait: " << r.outcome << ", " << r.steps
           << " steps, distance " << tag_number(r.distance) << " in " << tag_number(r.time) << " time units"
           << (r.reason.empty() ? "" : " (" + r.reason + ")");
   tag("comment", comment.str());

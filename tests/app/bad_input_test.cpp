@@ -150,4 +150,21 @@ TEST(BadInput, AFreshRunOverAFinishedOneIsRefusedUnlessResumedOrForced) {
   EXPECT_NE(pdw_test::read(dir / "run" / "checkpoint.json"), checkpoint);
 }
 
+// A stage name with terminal escapes (ESC ] 0 ; retitles the window, ESC [ 2 J clears it) went
+// raw to the terminal in evolve's progress lines; it is printed escaped.
+TEST(BadInput, ControlCharactersInNamesReachTheTerminalEscaped) {
+  const pdw_test::TestFolder dir;
+  std::ifstream in(tiny);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  config.replace(config.find("name = \"walk\""), 13, "name = \"\\u001b]0;owned\\u0007walk\\u001b[2J\"");
+  std::ofstream(dir / "escapes.toml") << config;
+  const CommandRun r = pdw("evolve --config " + (dir / "escapes.toml").string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("stage \\x1b]0;owned\\x07walk\\x1b[2J"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\x1b'), std::string::npos);
+  EXPECT_EQ(r.output.find('\x07'), std::string::npos);
+}
+
 }  // namespace

@@ -5,6 +5,7 @@ pdw_add_test(pdw_io_tests
     input_file_test.cpp
     atomic_file_test.cpp
     folder_lock_test.cpp
+    video_tags_test.cpp
     ga_checkpoint_test.cpp
     evolution_csv_test.cpp
     experiment_config_toml_test.cpp
