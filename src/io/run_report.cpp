@@ -1,6 +1,7 @@
 #include "io/run_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -103,6 +104,26 @@ RunSummary summarise_run(const RunResults& r) {
   return s;
 }
 
+namespace {
+// A file name as a relative URL path: every byte but letters, digits and - _ . ~ percent-encoded
+// (RFC 3986), so a name holding '#', '?', '%' or a space links to that file.
+std::string url_path(const std::string& name) {
+  static const char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (char c : name) {
+    const auto b = static_cast<unsigned char>(c);
+    if (std::isalnum(b) || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += c;
+    } else {
+      out += '%';
+      out += hex[b >> 4];
+      out += hex[b & 15];
+    }
+  }
+  return out;
+}
+}  // namespace
+
 std::string report_markdown(const RunResults& r, const fs::path& dir) {
   const RunSummary s = summarise_run(r);
   std::ostringstream md;
@@ -146,7 +167,7 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
   std::sort(svgs.begin(), svgs.end());
   if (!svgs.empty()) h << "<h2>Figures</h2><div class=\"figures\">";
   for (const auto& name : svgs) {
-    const std::string src = "figures/" + html_escape(name.string()), title = html_escape(caption(name.stem().string()));
+    const std::string src = "figures/" + html_escape(url_path(name.string())), title = html_escape(caption(name.stem().string()));
     h << "<figure><a href=\"" << src << "\"><img src=\"" << src << "\" alt=\"" << title << "\"></a><figcaption>" << title
       << "</figcaption></figure>";
   }

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "drifting_walk.hpp"
+#include "shared/test_folder.hpp"
 
 namespace pdw::io {
 namespace {
@@ -42,6 +46,17 @@ TEST(RunReport, TheHeadlineSaysWhetherTheWalkerIsCertifiedAndWhichCheckFailed) {
   EXPECT_EQ(s.verdict_line(), "walks 300 steps (walking), periodic (period 2), transient 18 steps, stable, certified, max |λ| 0.212");
   const std::string md = report_markdown(r, "/nonexistent");
   EXPECT_NE(md.find("| certified | not certified: periodic: not periodic |"), std::string::npos) << md;
+}
+
+// The report links every figure by a URL that reaches its file: a name holding '#', '?', '%' or a
+// space is percent-encoded (it was linked as typed, '#' starting a fragment), and HTML-escaped.
+TEST(RunReport, FigureLinksArePercentEncoded) {
+  const pdw_test::TestFolder dir;
+  std::filesystem::create_directories(dir / "figures");
+  for (const char* name : {"hip_height.svg", "a#b c%&.svg"}) std::ofstream(dir / "figures" / name) << "<svg/>";
+  const std::string html = report_html(not_periodic(), dir.path());
+  EXPECT_NE(html.find("<img src=\"figures/hip_height.svg\""), std::string::npos) << html;
+  EXPECT_NE(html.find("<a href=\"figures/a%23b%20c%25%26.svg\">"), std::string::npos) << html;
 }
 
 }  // namespace
