@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -161,10 +162,18 @@ ga::GenerationStats read_stats(const CheckpointReader& r) {
 void check_consistent(const ga::GaState& s) {
   auto bad = [](const std::string& what) { throw std::runtime_error("GA checkpoint: " + what); };
   if (s.population.empty()) bad("population is empty");
-  const std::size_t d = s.population[0].genes.size();
+  // The gene count most individuals have: a damaged one is blamed, not the first one's neighbours.
+  std::map<std::size_t, std::size_t> lengths;
+  for (const auto& ind : s.population) ++lengths[ind.genes.size()];
+  const std::size_t d = std::max_element(lengths.begin(), lengths.end(), [](const auto& a, const auto& b) {
+                          return a.second < b.second;
+                        })->first;
+  const std::string as_most = " (as " + std::to_string(lengths[d]) + " of the " + std::to_string(s.population.size()) +
+                              " individuals have)";
   const std::size_t outcomes = s.outcome_names.size();
   auto check_individual = [&](const ga::Individual& ind, const std::string& where) {
-    if (ind.genes.size() != d) bad(where + " has " + std::to_string(ind.genes.size()) + " genes, expected " + std::to_string(d));
+    if (ind.genes.size() != d)
+      bad(where + " has " + std::to_string(ind.genes.size()) + " genes, expected " + std::to_string(d) + as_most);
     if (ind.evaluation.metrics.size() != s.metric_names.size())
       bad(where + " has " + std::to_string(ind.evaluation.metrics.size()) + " metrics, expected " +
           std::to_string(s.metric_names.size()));

@@ -128,6 +128,10 @@ TEST(GaCheckpoint, DamagedCheckpointsNameTheKey) {
   k = j;
   k["population"][1]["genes"].push_back(1.0);
   EXPECT_NE(message(k).find("population[1] has 4 genes, expected 3"), std::string::npos) << message(k);
+  // A short first individual is blamed, not the second (the first's length was taken as right).
+  k = j;
+  k["population"][0]["genes"].erase(0);
+  EXPECT_NE(message(k).find("population[0] has 2 genes, expected 3 (as "), std::string::npos) << message(k);
   k = j;
   k["format"] = "something";
   EXPECT_NE(message(k).find("$.format"), std::string::npos) << message(k);
