@@ -10,7 +10,7 @@ CrosscheckResult crosscheck(const CrosscheckRequest& r, const Note& note) {
   try {
     evolve::validate(r.settings);
   } catch (const std::invalid_argument& e) {
-    bad_request(std::string("pdw crosscheck: --dts: ") + e.what());
+    bad_request(std::string("--dts: ") + e.what());  // pdw says "pdw: " before it
   }
   std::vector<io::WalkerFile> files;
   for (const auto& path : r.walkers) files.push_back(io::load_walker_file(path, r.allow_out_of_range));
@@ -21,7 +21,7 @@ CrosscheckResult crosscheck(const CrosscheckRequest& r, const Note& note) {
     try {
       result.walkers.push_back({r.walkers[i], evolve::crosscheck_walker(files[i].walker, r.settings)});
     } catch (const std::invalid_argument& e) {
-      bad_request("pdw crosscheck: " + r.walkers[i] + ": " + e.what());
+      bad_request(r.walkers[i] + ": " + e.what());
     }
   }
   result.table = io::crosscheck_table(result.walkers);
