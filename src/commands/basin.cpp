@@ -11,7 +11,7 @@ namespace {
 
 std::vector<double> grid(const std::string& flag, const std::string& text) {
   try {
-    return io::parse_slope_range(text, 10000).slopes;
+    return io::parse_slope_range(text, 10000, {"value", "values"}).slopes;
   } catch (const io::SlopeRangeError& e) {
     bad_request("pdw basin: " + flag + " " + e.what());
   }

@@ -38,6 +38,10 @@ class Parser {
     if (field.empty()) fail(std::string("the ") + name + " is empty");
     if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v))
       fail(std::string("the ") + name + " '" + std::string(field) + "' is not a finite number");
+    // from_chars gives 1e-320 as a subnormal (or result_out_of_range for 1e-400, refused above);
+    // a slope or a step that small is lost to rounding in the first sum it enters.
+    if (v != 0.0 && !std::isnormal(v))
+      fail(std::string("the ") + name + " '" + std::string(field) + "' is smaller than 2.2e-308, the least a double holds in full");
     return v;
   }
 
@@ -68,15 +72,16 @@ std::string str(double v) {
 
 }  // namespace
 
-SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes) {
+SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes, RangeNouns nouns) {
+  const std::string one(nouns.one), many(nouns.many);
   const Parser p(text);
   SlopeRange r;
   r.spec = std::string(text);
   const std::string_view body = trim(text);
-  if (body.empty()) p.fail("no slopes given");
+  if (body.empty()) p.fail("no " + many + " given");
   const auto too_many = [&](double n) {
     if (n > static_cast<double>(max_slopes))
-      p.fail("gives " + str(n) + " slopes, more than the limit of " + std::to_string(max_slopes) +
+      p.fail("gives " + str(n) + " " + many + ", more than the limit of " + std::to_string(max_slopes) +
              ": use a larger STEP or a shorter range");
   };
 
@@ -95,7 +100,7 @@ SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes) {
     if (!parts[2].empty() && parts[2][0] == 'n') {
       const std::size_t n = p.count(parts[2].substr(1));
       if (n < 1) p.fail("the count must be at least 1");
-      if (n > 1 && a == b) p.fail("n" + std::to_string(n) + " slopes between equal ends A = B = " + str(a));
+      if (n > 1 && a == b) p.fail("n" + std::to_string(n) + " " + many + " between equal ends A = B = " + str(a));
       too_many(static_cast<double>(n));
       for (std::size_t i = 0; i < n; ++i)
         r.slopes.push_back(n == 1 ? a : tidy(a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1)));
@@ -108,7 +113,7 @@ SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes) {
     const double intervals = (b - a) / step;
     too_many(std::floor(intervals * (1.0 + 1e-12) + 1e-9) + 1.0);
     if (step < 1e-9 * std::max(std::abs(a), std::abs(b)))
-      p.fail("the step STEP = " + str(step) + " is below 1e-9 of the slopes themselves: they would not differ");
+      p.fail("the step STEP = " + str(step) + " is below 1e-9 of the " + many + " themselves: they would not differ");
     const auto n = static_cast<std::size_t>(std::floor(intervals * (1.0 + 1e-12) + 1e-9)) + 1;
     for (std::size_t i = 0; i < n; ++i) r.slopes.push_back(std::min(b, tidy(a + step * static_cast<double>(i))));
     r.step = step;
@@ -118,7 +123,7 @@ SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes) {
   const auto parts = split(body, ',');
   too_many(static_cast<double>(parts.size()));
   for (const auto& part : parts) {
-    const double g = p.number(part, "slope");
+    const double g = p.number(part, one.c_str());
     if (!r.slopes.empty() && !(g > r.slopes.back()))
       p.fail("the list must ascend strictly, but " + str(g) + " follows " + str(r.slopes.back()));
     r.slopes.push_back(g);

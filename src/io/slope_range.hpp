@@ -28,8 +28,15 @@ struct SlopeRangeError : std::invalid_argument {
 
 inline constexpr std::size_t max_sweep_slopes = 100000;
 
+// What the values are called in messages ("no slopes given"): a grid of other values (basin's
+// θ and push) says "values".
+struct RangeNouns {
+  std::string_view one = "slope", many = "slopes";
+};
+
 // Throws SlopeRangeError with a message that quotes the text, names the bad part and says what
-// was expected (the caller prefixes the flag's name).
-SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes = max_sweep_slopes);
+// was expected (the caller prefixes the flag's name).  A number too small to be held in full (a
+// subnormal double: 1e-320) is refused, not rounded to another value.
+SlopeRange parse_slope_range(std::string_view text, std::size_t max_slopes = max_sweep_slopes, RangeNouns nouns = {});
 
 }  // namespace pdw::io

@@ -70,5 +70,25 @@ TEST(SlopeRange, ReversedZeroOrNegativeStepAndTooManyAreErrors) {
   EXPECT_THAT(range_error_of("0:1:n100001"), HasSubstr("gives 100001 slopes"));
 }
 
+// 1e-320 was accepted as a subnormal, then the sweep reported "slope 0 on the way to
+// 9.99989e-321"; and basin's --theta and --push grids said "slopes" of θ and push values.
+TEST(SlopeRange, SubnormalNumbersAreRefusedAndOtherGridsSayValues) {
+  EXPECT_THAT(range_error_of("1e-320"), HasSubstr("the slope '1e-320' is smaller than 2.2e-308, the least a double holds in full"));
+  EXPECT_THAT(range_error_of("0:0.1:5e-324"), HasSubstr("the step STEP '5e-324' is smaller than 2.2e-308"));
+  EXPECT_THAT(parse_slope_range("0,1e-300").slopes, ElementsAre(0.0, 1e-300));
+  try {
+    parse_slope_range("0:1:n200", 100, {"value", "values"});
+    ADD_FAILURE() << "no error";
+  } catch (const SlopeRangeError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("gives 200 values, more than the limit of 100"));
+  }
+  try {
+    parse_slope_range("", 100, {"value", "values"});
+    ADD_FAILURE() << "no error";
+  } catch (const SlopeRangeError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no values given"));
+  }
+}
+
 }  // namespace
 }  // namespace pdw::io
