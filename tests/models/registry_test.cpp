@@ -25,7 +25,8 @@ std::string text_of(const std::string& path) {
 
 TEST(Registry, EveryShippedWalkerOpensAsTheModelItsContentImplies) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(walkers)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(walkers)) {
+    if (entry.path().extension() != ".json") continue;  // the counterexamples' folder and README
     const std::string path = entry.path().string();
     const nlohmann::json doc = nlohmann::json::parse(text_of(path));
     const std::string expected = doc.contains("model") ? doc["model"].get<std::string>()
