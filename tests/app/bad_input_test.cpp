@@ -21,6 +21,16 @@ const std::string tiny = std::string(PDW_SOURCE_ROOT) + "/tests/app/tiny.toml";
 // Each row once hung or ran without end: a minute is far more than any refusal takes.
 CommandRun pdw(const std::string& args) { return pdw_test::pdw(args, 60); }
 
+// tiny.toml with its text `from` replaced by `to`, written to `file`.
+void write_tiny_with(const fs::path& file, const std::string& from, const std::string& to) {
+  std::ifstream in(tiny);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string config = text.str();
+  config.replace(config.find(from), from.size(), to);
+  std::ofstream(file) << config;
+}
+
 void expect_refused(const std::string& args, const std::string& message, int code = 2) {
   const CommandRun r = pdw(args);
   EXPECT_EQ(r.code, code) << "pdw " << args << "\n" << r.output;
@@ -117,12 +127,7 @@ TEST(BadInput, AResumeWithOtherSettingsIsRefusedNamingThem) {
                  "--resume: the run was made with other settings (" + (dir / "run" / "config.json").string() +
                      "):\n  ga.population = 4 in the run, 6 now");
   // Another config, same seed: the robustness check used the new required_steps.
-  std::ifstream in(tiny);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string other = text.str();
-  other.replace(other.find("required_steps = 2"), 18, "required_steps = 5");
-  std::ofstream(dir / "other.toml") << other;
+  write_tiny_with(dir / "other.toml", "required_steps = 2", "required_steps = 5");
   expect_refused("evolve --config " + (dir / "other.toml").string() + out + " --resume",
                  "robustness.required_steps = 2 in the run, 5 now");
   EXPECT_EQ(pdw_test::read(dir / "run" / "evolution.csv"), evolution);
@@ -154,12 +159,7 @@ TEST(BadInput, AFreshRunOverAFinishedOneIsRefusedUnlessResumedOrForced) {
 // raw to the terminal in evolve's progress lines; it is printed escaped.
 TEST(BadInput, ControlCharactersInNamesReachTheTerminalEscaped) {
   const pdw_test::TestFolder dir;
-  std::ifstream in(tiny);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string config = text.str();
-  config.replace(config.find("name = \"walk\""), 13, "name = \"\\u001b]0;owned\\u0007walk\\u001b[2J\"");
-  std::ofstream(dir / "escapes.toml") << config;
+  write_tiny_with(dir / "escapes.toml", "name = \"walk\"", "name = \"\\u001b]0;owned\\u0007walk\\u001b[2J\"");
   const CommandRun r = pdw("evolve --config " + (dir / "escapes.toml").string() + " --out " + (dir / "run").string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("stage \\x1b]0;owned\\x07walk\\x1b[2J"), std::string::npos) << r.output;
