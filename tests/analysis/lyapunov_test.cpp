@@ -94,7 +94,9 @@ TEST(Lyapunov, StableCycleHasNoPositiveExponent) {
     y.push_back(std::cos(0.05 * i) + noise(rng));
   }
   const auto e = largest_lyapunov_exponent({x, y}, 0.05);
-  if (e.ok) EXPECT_LT(e.exponent, 0.1);
+  if (e.ok) {
+    EXPECT_LT(e.exponent, 0.1);
+  }
 }
 
 TEST(Lyapunov, MutualInformationOfAGaussianProcessIsItsClosedForm) {
