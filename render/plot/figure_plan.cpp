@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "io/output_schema.hpp"
@@ -40,6 +41,29 @@ class Names {
  private:
   std::set<std::string> used_;
 };
+
+// The hip height over the last readable_steps steps (from the heel strike that starts them to the
+// end of the samples), the heel strikes in it marked; the whole walk when it is no longer.
+HipHeightData last_steps_of_hip_height(const std::vector<double>& t, const std::vector<double>& height,
+                                       const std::vector<double>& strikes) {
+  HipHeightData d;
+  const bool long_walk = strikes.size() > readable_steps;
+  const double from = long_walk ? strikes[strikes.size() - 1 - readable_steps] : -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < from) continue;
+    d.time.push_back(t[k]);
+    d.height.push_back(height[k]);
+  }
+  if (d.time.empty()) return {t, height, {}, {}, {}};  // strikes past the samples: draw them all
+  for (double s : strikes) {
+    if (s < from) continue;
+    d.strike_time.push_back(s);
+    d.strike_height.push_back(interpolate(t, height, s));
+  }
+  if (long_walk)
+    d.window = "the last " + std::to_string(readable_steps) + " of " + std::to_string(strikes.size()) + " steps";
+  return d;
+}
 
 struct Planner {
   const PlotInputs& in;
@@ -144,11 +168,7 @@ struct Planner {
 
     // Hip height is measured along the slope normal: z in the simulation's world frame.
     if (table.has(trajectory::hip_height) && any_finite(table.numbers(trajectory::hip_height))) {
-      HipHeightData d{t, table.numbers(trajectory::hip_height), {}, {}};
-      for (double s : strikes) {
-        d.strike_time.push_back(s);
-        d.strike_height.push_back(interpolate(d.time, d.height, s));
-      }
+      HipHeightData d = last_steps_of_hip_height(t, table.numbers(trajectory::hip_height), strikes);
       plan.figures.push_back(hip_height_figure(names.take("hip_height"), d, options));
     } else {
       warn(src + ": no column 'hip_z' (or no finite value in it): no hip height figure");
@@ -257,12 +277,22 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 FigurePlan plan_figures(const PlotInputs& inputs, const FigureOptions& options) {
   Planner p{inputs, options, {}, {}, std::nullopt};
-  if (inputs.gait_json) p.gait = parse_gait_summary(inputs.gait_json->text, inputs.gait_json->path);
-  p.return_maps();
-  p.step_series();
-  p.trajectory();
-  p.evolution();
-  p.sweep();
+  // Each group of figures on its own: a malformed input fails its figures, not the others'.
+  const auto group = [&p](const char* figures, const auto& plan_them) {
+    try {
+      plan_them();
+    } catch (const std::exception& e) {
+      p.plan.failures.push_back(std::string(figures) + ": " + e.what());
+    }
+  };
+  group("gait summary (step series, cycle marks)", [&] {
+    if (inputs.gait_json) p.gait = parse_gait_summary(inputs.gait_json->text, inputs.gait_json->path);
+  });
+  group("return maps", [&] { p.return_maps(); });
+  group("step period, step length", [&] { p.step_series(); });
+  group("hip height, phase portraits", [&] { p.trajectory(); });
+  group("evolution", [&] { p.evolution(); });
+  group("bifurcation, multipliers", [&] { p.sweep(); });
   return std::move(p.plan);
 }
 

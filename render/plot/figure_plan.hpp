@@ -2,12 +2,13 @@
 // Which figures the outputs of `pdw evolve`, `pdw simulate` and `pdw analyse` call for, built
 // from the text of those files (no I/O here: plot_directory.hpp reads them).  Inputs are read by
 // header name / key; a figure whose inputs are absent is skipped (listed in `skipped`), a curve
-// whose column is missing is left out with a warning, and malformed input throws an error that
-// names the file, line and column (CsvError, GaitJsonError).
+// whose column is missing is left out with a warning, and malformed input fails the figures drawn
+// from it, listed in `failures` with the error that names the file, line and column (CsvError,
+// GaitJsonError, SweepJsonError); the figures of the other inputs are still planned.
 //
 //   gait.json + return_map.csv  -> return_map_period, return_map_<coordinate> ...
 //   gait.json                   -> step_period, step_length
-//   trajectory.csv (+events.csv, gait.json) -> hip_height, phase_hip, phase_knees
+//   trajectory.csv (+events.csv, gait.json) -> hip_height (the last readable_steps), phase_hip, phase_knees
 //   evolution.csv               -> evolution_fitness, evolution_steps
 //     (columns generation, stage [+ stage_name], best, mean, best_steps)
 //   sweep.json                  -> bifurcation (step period), bifurcation_<first coordinate>, multipliers
@@ -38,7 +39,14 @@ struct FigurePlan {
   std::vector<Figure> figures;
   std::vector<std::string> skipped;   // "return maps: no return_map.csv", ...
   std::vector<std::string> warnings;  // "evolution.csv: no column 'mean': curve left out", ...
+  // Figures whose input is malformed, one line each ("evolution: evolution.csv:3: 2 fields, but
+  // the header has 3"): a bad input fails only the figures drawn from it.
+  std::vector<std::string> failures;
 };
+
+// A figure against time draws at most this many steps: over 300 steps a curve of one step's
+// shape is a solid block at any figure size.  A longer walk is drawn as its last readable_steps.
+inline constexpr std::size_t readable_steps = 10;
 
 FigurePlan plan_figures(const PlotInputs& inputs, const FigureOptions& options);
 

@@ -11,6 +11,7 @@
 #include "evolve/winner.hpp"
 #include "io/certificate_json.hpp"
 #include "io/experiment_config_toml.hpp"
+#include "io/folder_lock.hpp"
 #include "io/gait_files.hpp"
 #include "io/output_schema.hpp"
 #include "io/shipped_assets.hpp"
@@ -106,12 +107,14 @@ std::string run_config_file(const std::string& config) {
 }
 
 RunResult run(const RunRequest& r, const RunProgress& p) {
+  const ExistingRun existing = existing_run(r.resume, r.force);
   const Job job = prepare(r);
+  const io::FolderLock lock(r.out);  // the whole pipeline: no other pdw writes here meanwhile
   RunResult result;
   result.dir = r.out;
   result.config = job.config_file;
   say_stage(p, 1, "evolve (" + result.config.string() + ")");
-  const auto evolved = evolve_into(job.config, r.out, r.resume, p.evolve);
+  const auto evolved = evolve_into(job.config, r.out, existing, p.evolve);
   const std::string best = (r.out / file::best_json).string();
   say_stage(p, 2, "analyse and certify the best walker: period, transient, Floquet multipliers, the exact model, other settings");
   io::RunResults& results = result.results = {{}, {}, evolved.walker, evolved.robust, {}};
@@ -122,7 +125,12 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   if (!r.no_video) video(job, results, best, p);
 #endif
   say_stage(p, 5, "draw the figures");
-  result.figure_failures = plot::plot_directory(r.out).failures;
+  // The figures never stop the report: whatever fails there is a note, and report.md says the rest.
+  try {
+    result.figure_failures = plot::plot_directory(r.out).failures;
+  } catch (const std::exception& e) {
+    result.figure_failures = {std::string("figures: ") + e.what()};
+  }
   for (const auto& f : result.figure_failures) say(p.note, "figure failed: " + f);
   say_stage(p, 6, "write report.md and report.html");
   io::write_run_report(results, r.out);
