@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <set>
 
 #include "io/output_schema.hpp"
@@ -26,6 +27,11 @@ namespace evolution = schema::evolution;
 
 bool any_finite(const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Every value the same: a coordinate that never moves.
+bool constant(const std::vector<double>& values) {
+  return std::adjacent_find(values.begin(), values.end(), std::not_equal_to<>()) == values.end();
 }
 
 // Figure names stay unique even when two coordinate names sanitise alike.
@@ -166,12 +172,19 @@ struct Planner {
       }
     }
 
-    // Hip height is measured along the slope normal: z in the simulation's world frame.
-    if (table.has(trajectory::hip_height) && any_finite(table.numbers(trajectory::hip_height))) {
-      HipHeightData d = last_steps_of_hip_height(t, table.numbers(trajectory::hip_height), strikes);
-      plan.figures.push_back(hip_height_figure(names.take("hip_height"), d, options));
+    // The body's height is measured along the slope normal: z in the simulation's world frame.  A
+    // legged walker's body is its hip, a rimless wheel's its hub; a trajectory of sections (the
+    // simplest walker's) has no body.
+    const std::pair<const char*, const char*> bodies[] = {{trajectory::hip_height, "hip"}, {trajectory::hub_height, "hub"}};
+    const auto* body = std::find_if(std::begin(bodies), std::end(bodies), [&](const auto& b) { return table.has(b.first); });
+    if (body == std::end(bodies)) {
+      skip("body height: no column 'hip_z' or 'hub_z' in " + src);
+    } else if (any_finite(table.numbers(body->first))) {
+      HipHeightData d = last_steps_of_hip_height(t, table.numbers(body->first), strikes);
+      d.body = body->second;
+      plan.figures.push_back(hip_height_figure(names.take(std::string(body->second) + "_height"), d, options));
     } else {
-      warn(src + ": no column 'hip_z' (or no finite value in it): no hip height figure");
+      warn(src + ": no finite value in column '" + body->first + "': no " + body->second + " height figure");
     }
 
     // The limit cycle starts at the heel strike that ends the transient.
@@ -180,10 +193,16 @@ struct Planner {
         static_cast<std::size_t>(*gait->transient_steps) <= strikes.size()) {
       cycle_start = strikes[static_cast<std::size_t>(*gait->transient_steps) - 1];
     }
+    // Each model's portraits are those of its own columns: a portrait none of whose rate columns
+    // is in the table belongs to another model and is not planned.  An angle that never moves (the
+    // compass gait's locked knees) is no curve.
     const auto portrait = [&](const char* name, const char* title,
                               std::vector<std::pair<std::string, std::string>> columns,
                               std::vector<std::string> labels) {
+      if (std::none_of(columns.begin(), columns.end(), [&](const auto& c) { return table.has(c.second); }))
+        return;
       PhasePortraitData d{title, t, {}, cycle_start};
+      std::vector<std::string> still;
       for (std::size_t k = 0; k < columns.size(); ++k) {
         const auto& [angle, rate] = columns[k];
         if (!table.has(angle) || !table.has(rate)) {
@@ -195,14 +214,20 @@ struct Planner {
           warn(src + ": columns '" + angle + "', '" + rate + "' have no finite value: " + labels[k] + " left out");
           continue;
         }
+        if (constant(curve.angle) && constant(curve.rate)) {
+          still.push_back(labels[k]);
+          continue;
+        }
         d.curves.push_back(std::move(curve));
       }
-      if (d.curves.empty()) return skip(std::string(name) + ": no angle columns in " + src);
+      for (const auto& label : still) skip(std::string(name) + ": " + label + " does not move in " + src + ": left out");
+      if (d.curves.empty()) return skip(std::string(name) + (still.empty() ? ": no angle columns in " : ": no angle moves in ") + src);
       plan.figures.push_back(phase_portrait_figure(names.take(name), d, options));
     };
     portrait("phase_hip", "Phase portrait: hip angle", {{trajectory::hip_angle, trajectory::hip_rate}}, {"hip"});
     portrait("phase_knees", "Phase portrait: knee angles",
              {{trajectory::knee0, trajectory::knee0_rate}, {trajectory::knee1, trajectory::knee1_rate}}, {"knee 0", "knee 1"});
+    portrait("phase_spoke", "Phase portrait: stance spoke angle", {{trajectory::spoke_angle, trajectory::spoke_rate}}, {"stance spoke"});
   }
 
   void evolution() {

@@ -1,5 +1,6 @@
 #include "render/plot/trajectory_figures.hpp"
 
+#include <cctype>
 #include <stdexcept>
 
 #include "render/plot/figure_builder.hpp"
@@ -20,18 +21,20 @@ Figure hip_height_figure(const std::string& name, const HipHeightData& data,
       data.strike_time.size() != data.strike_height.size()) {
     throw std::invalid_argument("hip height figure '" + name + "': no samples or lengths differ");
   }
-  FigureBuilder b(name, "hip height against time", options);
-  b.title(data.window.empty() ? "Hip height" : "Hip height: " + data.window);
+  const std::string& body = data.body;
+  const std::string title = std::string(1, static_cast<char>(std::toupper(static_cast<unsigned char>(body[0])))) + body.substr(1) + " height";
+  FigureBuilder b(name, body + " height against time", options);
+  b.title(data.window.empty() ? title : title + ": " + data.window);
   b.xlabel("time");
-  b.ylabel("hip height above the slope");
+  b.ylabel(body + " height above the slope");
   b.command("set key outside right top vertical box Left reverse width 2");
   b.command("set autoscale xfix");
   b.command("set offsets 0, 0, graph 0.05, graph 0.05");
-  const int samples = b.add_block("t hip_height", {data.time, data.height});
+  const int samples = b.add_block("t " + body + "_height", {data.time, data.height});
   b.plot("data " + index(samples) +
-         " using 1:2 with lines linewidth 1.5 linecolor rgb '#3182bd' title 'hip'");
+         " using 1:2 with lines linewidth 1.5 linecolor rgb '#3182bd' title " + quoted(body));
   if (!data.strike_time.empty()) {
-    const int strikes = b.add_block("heel strikes: t hip_height", {data.strike_time, data.strike_height});
+    const int strikes = b.add_block("heel strikes: t " + body + "_height", {data.strike_time, data.strike_height});
     b.plot("data " + index(strikes) + " using 1:2 with points pointtype 9 pointsize 1.2 "
            "linecolor rgb '#e6550d' title 'heel strike (" + std::to_string(data.strike_time.size()) + ")'");
   }

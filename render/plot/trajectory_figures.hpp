@@ -1,6 +1,6 @@
 #pragma once
-// Figures of one simulated walk (trajectory.csv): the hip height against time with the heel
-// strikes marked, and phase portraits (angle against its rate) in which a limit cycle shows as a
+// Figures of one simulated walk (trajectory.csv): the height of the walker's body (a legged
+// walker's hip, a rimless wheel's hub) against time with the heel strikes marked, and phase portraits (angle against its rate) in which a limit cycle shows as a
 // closed curve.
 
 #include <optional>
@@ -17,6 +17,7 @@ struct HipHeightData {
   std::vector<double> strike_time;    // heel strikes
   std::vector<double> strike_height;  // hip height at each strike, same length
   std::string window;                 // what part of the walk this is ("the last 10 of 300 steps"), or empty
+  std::string body = "hip";        // whose height: "hip", "hub" (titles, labels, the data's comments)
 };
 
 // Throws std::invalid_argument when there are no samples or lengths differ.

@@ -5,6 +5,7 @@
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/certify.hpp"
+#include "models/registry.hpp"
 
 namespace {
 
@@ -22,8 +23,10 @@ void add_certify(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "certify",
       "Certify a walker: periodic in ODE, orbit found, stable, the same in the exact model and at other settings; "
-      "a mechanism file (the exact model only): periodic, orbit, stable, exact Jacobian, tighter tolerances");
-  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON: genes, or a mechanism for the exact model)")->required();
+      "a walker of one model (a mechanism file, a rimless wheel, the simplest walker): periodic, orbit, stable, exact "
+      "Jacobian (or another difference step), tighter tolerances");
+  pdw::app::add_walker_input(*cmd, o->walker, "walker", "Walker file (JSON), of any model")->required();
+  cmd->footer("Models (the walker file's 'model', or what its content implies): " + pdw::models::models_help());
   cmd->add_option("--out", o->out, "Folder for certificate.json (default: none, the lines on stdout only)");
   pdw::app::add_setting_flag(*cmd, "--steps", o->settings.steps,
                              pdw::app::integer_setting(16, 100000, "steps", "Heel strikes of each free walk analysed"));

@@ -1,8 +1,9 @@
 #pragma once
 // `pdw certify` as a function: is a walker's gait a fact (evolve::certify_walker: periodic in the
 // ODE walker, its orbit found, stable, the same in the exact model and at other settings; for a
-// mechanism file, which only the exact model simulates, the checks of evolve::certify_exact_walker),
-// and certificate.json when a folder is given.
+// walker of one model (a mechanism file, which only the exact model simulates, a rimless wheel,
+// the simplest walker) the checks of evolve::certify_one_model, through the model interface), and
+// certificate.json when a folder is given.
 
 #include <filesystem>
 #include <vector>

@@ -13,7 +13,15 @@ CrosscheckResult crosscheck(const CrosscheckRequest& r, const Note& note) {
     bad_request(std::string("--dts: ") + e.what());  // pdw says "pdw: " before it
   }
   std::vector<io::WalkerFile> files;
-  for (const auto& path : r.walkers) files.push_back(io::load_walker_file(path, r.allow_out_of_range));
+  for (const auto& path : r.walkers) {
+    try {
+      files.push_back(io::load_walker_file(path, r.allow_out_of_range));
+    } catch (const io::NotAGeneWalker& e) {
+      bad_request("pdw crosscheck: " + path + ": " + e.what() +
+                  ": crosscheck compares a gene walker's two models (the ODE walker and the exact model), and a " + e.model +
+                  " walker has one");
+    }
+  }
   CrosscheckResult result;
   for (std::size_t i = 0; i < files.size(); ++i) {
     for (const auto& w : files[i].warnings) say(note, "warning: " + w);

@@ -50,7 +50,11 @@ EvolveResult evolve(const EvolveRequest& r, const EvolveProgress& progress) {
     c.start_from.clear();
     for (const std::filesystem::path path : r.start_from) {
       const auto file = std::filesystem::absolute(path).lexically_normal();
-      c.start_from.push_back({file, io::load_walker_file(file).walker});
+      try {
+        c.start_from.push_back({file, io::load_walker_file(file).walker});
+      } catch (const io::NotAGeneWalker& e) {
+        bad_request("pdw evolve: --start-from " + path.string() + ": " + io::not_evolvable(e));
+      }
     }
   }
   result.outcome = evolve_into(c, r.out, existing, progress);

@@ -74,16 +74,22 @@ void add_walk_checks(Certificate& c, const std::string& model, const analysis::G
   c.checks.push_back({"stable", verdict.stable, stable + (verdict.stable ? " < 1" : "")});
 }
 
-// The exact model's walk and its stride maps, plain and differentiated.
+// A model's walk and its stride maps, plain and (where the model has one) differentiated.
 struct ExactAnalysis {
-  analysis::StrideMap map, jacobian;
+  analysis::StrideMap map;
+  std::optional<analysis::StrideMap> jacobian;
   analysis::GaitAnalysis walk;
 };
 
-ExactAnalysis analyse_exact(const KneedWalker& walker, int steps) {
-  ExactAnalysis a{kneed_section_map(walker), kneed_section_jacobian(walker), {}};
-  a.walk = analysis::analyse_gait(kneed_gait_series(walker, steps), &a.map, analysis::AnalysisSettings{}, &a.jacobian);
+ExactAnalysis analyse_model_walk(const ModelWalk& w, const analysis::AnalysisSettings& settings) {
+  ExactAnalysis a{w.map, w.exact, {}};
+  a.walk = analysis::analyse_gait(w.series, &a.map, settings, a.jacobian ? &*a.jacobian : nullptr);
   return a;
+}
+
+ExactAnalysis analyse_exact(const KneedWalker& walker, int steps) {
+  return analyse_model_walk({kneed_gait_series(walker, steps), kneed_section_map(walker), kneed_section_jacobian(walker)},
+                            analysis::AnalysisSettings{});
 }
 
 // The exact model's free walk from the walker's own start (section 4), with the exact Jacobian.
@@ -125,22 +131,22 @@ void validate(const CertifySettings& s) {
 // one-sided coordinate there, whose exact column is the branch that keeps it on the stop
 // (kneed/stride_map.hpp) while a difference of −h would start it past the stop.
 constexpr int swing_knee = 2, swing_knee_rate = 5;
-bool one_sided(const Eigen::VectorXd& x, int j) {
+bool knee_on_stop(const Eigen::VectorXd& x, int j) {
   return (j == swing_knee || j == swing_knee_rate) && x(swing_knee) == 0.0 && x(swing_knee_rate) == 0.0;
 }
 
 // The exact Jacobian of P^k at the orbit against central differences of the plain map.
-CertificateCheck jacobian_check(Certificate& c, const ExactAnalysis& a, const CertifySettings& s) {
+CertificateCheck jacobian_check(Certificate& c, const ExactAnalysis& a, bool knee_stop, const CertifySettings& s) {
   CertificateCheck check{"jacobian", false, "no orbit"};
   if (!orbit_found(a.walk)) return check;
   const Eigen::VectorXd& x = a.walk.fixed_point->fixed_point;
   const int k = a.walk.orbit_period;
-  const analysis::JacobianResult exact = analysis::exact_jacobian(a.jacobian, x, k);
+  const analysis::JacobianResult exact = analysis::exact_jacobian(*a.jacobian, x, k);
   if (!exact.ok) return {"jacobian", false, "the exact Jacobian failed: " + exact.failure};
   double difference = 0.0;
   int left_out = 0;
   for (int j = 0; j < x.size(); ++j) {
-    if (one_sided(x, j)) {
+    if (knee_stop && knee_on_stop(x, j)) {
       ++left_out;
       continue;
     }
@@ -162,33 +168,39 @@ CertificateCheck jacobian_check(Certificate& c, const ExactAnalysis& a, const Ce
 }
 
 // The same verdict with tighter integration: tolerances × tolerance_factor, max step × max_step_factor.
-CertificateCheck tolerances_check(Certificate& c, const KneedWalker& walker, const ExactAnalysis& nominal,
-                                  const CertifySettings& s) {
-  KneedWalker tight = walker;
-  tight.settings.absolute_tolerance *= s.tolerance_factor;
-  tight.settings.relative_tolerance *= s.tolerance_factor;
-  tight.settings.max_step *= s.max_step_factor;
-  const ExactAnalysis t = analyse_exact(tight, s.steps);
+CertificateCheck tolerances_check(Certificate& c, const OneModel& m, const ExactAnalysis& nominal) {
+  const ExactAnalysis t = analyse_model_walk(m.tight, m.analysis);
   c.tight_period = t.walk.period;
   c.tight_max_multiplier = max_multiplier(t.walk);
   if (orbit_found(nominal.walk) && orbit_found(t.walk) && t.walk.orbit_period == nominal.walk.orbit_period)
     c.tight_fixed_point_distance = analysis::distance_to_nearest(
         t.walk.fixed_point->fixed_point, analysis::orbit_points(nominal.map, nominal.walk.fixed_point->fixed_point, nominal.walk.orbit_period));
-  CertificateCheck check = same_verdict("tolerances",
-                                        "at tolerances " + num(tight.settings.absolute_tolerance) + ", max step " +
-                                            num(tight.settings.max_step),
-                                        nominal.walk, t.walk);
+  CertificateCheck check = same_verdict("tolerances", "at " + m.tight_settings, nominal.walk, t.walk);
   check.detail += ", |x* - x*nominal| " + num(c.tight_fixed_point_distance);
   return check;
 }
 
-std::vector<CertificateCheck> not_applicable_to_one_model() {
-  const std::string one = "the walker has one implementation (a mechanism: the exact model only), no ODE walker";
-  return {{"exact_period", false, one + " to compare"},
-          {"exact_multipliers", false, one + " to compare"},
-          {"exact_fixed_point", false, one + " to compare"},
-          {"dt", false, "the exact model has no time step (its events are located, its integrator's error controlled)"},
-          {"fd_step", false, "the exact model's Jacobian is exact (variational equations), no difference step"}};
+// The verdict of a model without an exact Jacobian at fd_step × fd_step_factor: its orbit and
+// multipliers found again from the same walk.
+CertificateCheck fd_step_check(Certificate& c, const OneModel& m, const ExactAnalysis& nominal, const CertifySettings& s) {
+  analysis::AnalysisSettings coarse = m.analysis;
+  coarse.finite_difference_step *= s.fd_step_factor;
+  const analysis::GaitAnalysis at_fd = analysis::analyse_gait(nominal.walk.series, &nominal.map, coarse);
+  c.fd_step_period = at_fd.period;
+  c.fd_step_max_multiplier = max_multiplier(at_fd);
+  return same_verdict("fd_step", "at fd-step " + num(coarse.finite_difference_step), nominal.walk, at_fd);
+}
+
+std::vector<CertificateCheck> not_applicable_to_one_model(const OneModel& m) {
+  const std::string one = "the walker has one implementation (" + m.implementation + "), no ODE walker";
+  std::vector<CertificateCheck> out = {
+      {"exact_period", false, one + " to compare"},
+      {"exact_multipliers", false, one + " to compare"},
+      {"exact_fixed_point", false, one + " to compare"},
+      {"dt", false, "the " + m.words + " has no time step (its events are located, its integrator's error controlled)"}};
+  if (m.nominal.exact) out.push_back({"fd_step", false, "the " + m.words + "'s Jacobian is exact (variational equations), no difference step"});
+  else out.push_back({"jacobian", false, "the " + m.words + " has no exact Jacobian (its multipliers come from central differences: fd_step)"});
+  return out;
 }
 
 }  // namespace
@@ -248,19 +260,22 @@ Certificate certify_walker(const Walker& walker, const CertifySettings& settings
   return c;
 }
 
-Certificate certify_exact_walker(const KneedWalker& walker, const CertifySettings& settings) {
+Certificate certify_one_model(const OneModel& m, const CertifySettings& settings) {
   validate(settings);
   Certificate c;
   c.settings = settings;
   c.exact_only = true;
-  const ExactAnalysis nominal = analyse_exact(walker, settings.steps);
+  c.only_model = m.name;
+  c.only_model_words = m.words;
+  const ExactAnalysis nominal = analyse_model_walk(m.nominal, m.analysis);
   c.exact_period = nominal.walk.period;
   c.transient_steps = nominal.walk.transient_steps;
   c.exact_max_multiplier = max_multiplier(nominal.walk);
-  add_walk_checks(c, "exact model", nominal.walk, settings.steps);
-  c.checks.push_back(jacobian_check(c, nominal, settings));
-  c.checks.push_back(tolerances_check(c, walker, nominal, settings));
-  c.not_applicable = not_applicable_to_one_model();
+  add_walk_checks(c, m.words, nominal.walk, settings.steps);
+  c.checks.push_back(nominal.jacobian ? jacobian_check(c, nominal, m.knee_on_stop_is_one_sided, settings)
+                                      : fd_step_check(c, m, nominal, settings));
+  c.checks.push_back(tolerances_check(c, m, nominal));
+  c.not_applicable = not_applicable_to_one_model(m);
   c.certified = std::all_of(c.checks.begin(), c.checks.end(), [](const auto& k) { return k.passed; });
   return c;
 }

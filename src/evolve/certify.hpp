@@ -6,11 +6,12 @@
 // half the time step and at ten times the difference step.  Each check is kept with its numbers, so
 // a walker that is not certified says which check failed and by how much.
 //
-// A walker with one implementation (a mechanism file: only the exact model simulates it) gets the
-// checks that apply to one model: periodic, orbit, stable, the exact Jacobian of the variational
-// equations against central differences, and the same verdict at tighter integration settings.
-// The two models' agreement and the ODE walker's dt and difference step do not apply; the
-// certificate lists them as such.
+// A walker with one implementation (a mechanism file: only the exact model simulates it; a rimless
+// wheel; the simplest walker) gets the checks that apply to one model: periodic, orbit, stable, the
+// exact Jacobian of the variational equations against central differences where the model has one
+// (else the verdict at another difference step), and the same verdict at tighter integration
+// settings.  The two models' agreement and the ODE walker's dt do not apply; the certificate lists
+// them as such.
 
 #include <limits>
 #include <optional>
@@ -40,7 +41,7 @@ struct CertifySettings {
   // difference step).
   double dt_factor = 0.5;
   double fd_step_factor = 10.0;
-  // A walker of the exact model only.  The verdict must survive integration tolerances × 0.01
+  // A walker of one model only.  The verdict must survive integration tolerances × 0.01
   // (1e-12 → 1e-14) with the maximum step halved.  Central differences of step 1e-5 agree with the
   // exact Jacobian to their O(h²) truncation and the map's rounding / h (~1e-7, docs/kneed.md); a
   // Jacobian missing a saltation term is off by O(1).
@@ -52,7 +53,8 @@ struct CertifySettings {
 
 struct CertificateCheck {
   // periodic, orbit, stable, exact_period, exact_multipliers, exact_fixed_point, dt, fd_step; for a
-  // walker of the exact model only: periodic, orbit, stable, jacobian, tolerances
+  // walker of one model only: periodic, orbit, stable, jacobian (fd_step for a model without an
+  // exact Jacobian), tolerances
   std::string name;
   bool passed = false;
   std::string detail;  // the numbers, in words
@@ -75,9 +77,11 @@ struct Certificate {
   int dt_period = 0, fd_step_period = 0;
   double dt_max_multiplier = std::numeric_limits<double>::quiet_NaN();
   double fd_step_max_multiplier = std::numeric_limits<double>::quiet_NaN();
-  // A walker of the exact model only: the ODE figures above stay unknown, the exact ones are its
+  // A walker of one model only: the ODE figures above stay unknown, the exact ones are its model's
   // walk's; the checks that do not apply, each with why (passed is false: not run).
   bool exact_only = false;
+  std::string only_model = "exact";             // certificate.json's "models": "exact", "rimless_wheel", "simplest"
+  std::string only_model_words = "exact model";  // for the checks and the verdict
   std::vector<CertificateCheck> not_applicable;
   double jacobian_difference = std::numeric_limits<double>::quiet_NaN();  // max |J_fd − J| / max(1, |J|)
   double jacobian_norm = std::numeric_limits<double>::quiet_NaN();        // max |J|
@@ -96,7 +100,7 @@ struct Certificate {
     if (const CertificateCheck* f = first_failure()) return "not certified: " + f->name + ": " + f->detail;
     if (exact_only)
       return "certified: period " + std::to_string(exact_period) + ", stable, max |λ| " +
-             significant_text(exact_max_multiplier, 3) + " (exact model; the only one of this walker)";
+             significant_text(exact_max_multiplier, 3) + " (" + only_model_words + "; the only one of this walker)";
     return "certified: period " + std::to_string(period) + ", stable, max |λ| " + significant_text(max_multiplier, 3) +
            " (exact model " + significant_text(exact_max_multiplier, 3) + ")";
   }
@@ -108,9 +112,27 @@ struct Certificate {
 Certificate certify_walker(const Walker& walker, const CertifySettings& settings = {},
                            const analysis::GaitAnalysis* nominal = nullptr);
 
-// A walker only the exact model simulates (a mechanism file), from its own start: its free walk
-// of settings.steps strides (the analyser's default settings, the exact Jacobian).  settings.sim,
-// dt_factor, fd_step_factor and the two models' tolerances do not apply.
-Certificate certify_exact_walker(const KneedWalker& walker, const CertifySettings& settings = {});
+// A walker of one model (a mechanism file, a rimless wheel, the simplest walker): its walk from its
+// own start, at the model's nominal settings and at tighter ones (tolerances × tolerance_factor,
+// max step × max_step_factor), each of CertifySettings::steps strides.
+struct ModelWalk {
+  analysis::GaitSeries series;
+  analysis::StrideMap map;
+  std::optional<analysis::StrideMap> exact;  // the map filling its exact Jacobian, where the model has one
+};
+struct OneModel {
+  std::string name;            // "exact", "rimless_wheel", "simplest" (certificate.json's "models")
+  std::string words;           // "exact model": in the checks and the verdict
+  std::string implementation;  // "a mechanism: the exact model only": why there is no ODE walker
+  analysis::AnalysisSettings analysis;  // the model's analysis settings
+  // Section coordinates 2 and 5 are a swing knee and its rate, one-sided when the knee rests on
+  // its stop (the exact model's section).
+  bool knee_on_stop_is_one_sided = false;
+  ModelWalk nominal, tight;
+  std::string tight_settings;  // the tighter settings in words: "tolerances 1e-14, max step 0.025"
+};
+// settings.sim, dt_factor and the two models' tolerances do not apply; fd_step_factor applies to a
+// model without an exact Jacobian.
+Certificate certify_one_model(const OneModel& model, const CertifySettings& settings = {});
 
 }  // namespace pdw::evolve

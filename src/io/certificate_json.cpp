@@ -35,16 +35,17 @@ nlohmann::json checks_json(const std::vector<evolve::CertificateCheck>& checks) 
   return out;
 }
 
-// A walker of the exact model only: its walk, the Jacobian check, the tighter settings' walk, and
-// the checks that do not apply with why.
+// A walker of one model only: its walk, the Jacobian check (the verdict at another difference
+// step, for a model without an exact Jacobian), the tighter settings' walk, and the checks that do
+// not apply with why.
 nlohmann::json exact_only_json(const evolve::Certificate& c) {
   nlohmann::json not_applicable = nlohmann::json::array();
   for (const auto& k : c.not_applicable) not_applicable.push_back({{"name", k.name}, {"why", k.detail}});
   const evolve::CertifySettings& s = c.settings;
-  return {{"certified", c.certified},
+  nlohmann::json out = {{"certified", c.certified},
           {"failed_check", failed_check(c)},
           {"verdict", c.verdict_line()},
-          {"models", {"exact"}},
+          {"models", {c.only_model}},
           {"checks", checks_json(c.checks)},
           {"not_applicable", not_applicable},
           {"exact",
@@ -64,6 +65,11 @@ nlohmann::json exact_only_json(const evolve::Certificate& c) {
             {"jacobian_tolerance", s.jacobian_tolerance},
             {"tolerance_factor", s.tolerance_factor},
             {"max_step_factor", s.max_step_factor}}}};
+  for (const auto& k : c.checks)
+    if (k.name == "fd_step")
+      out["fd_step"] = {{"factor", s.fd_step_factor}, {"period", period(c.fd_step_period)},
+                        {"max_multiplier", json_number(c.fd_step_max_multiplier)}};
+  return out;
 }
 
 }  // namespace

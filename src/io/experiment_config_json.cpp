@@ -73,6 +73,8 @@ struct ConfigReader {
       const fs::path file = fs::absolute(base_dir / p).lexically_normal();
       try {
         out.push_back({file, load_walker_file(file).walker});
+      } catch (const NotAGeneWalker& e) {
+        fail(key, "= \"" + p + "\": " + not_evolvable(e));
       } catch (const WalkerFileError& e) {
         fail(key, "= \"" + p + "\": " + e.what());
       }

@@ -59,6 +59,10 @@ inline constexpr char knee0[] = "knee0";
 inline constexpr char knee0_rate[] = "knee0_rate";
 inline constexpr char knee1[] = "knee1";
 inline constexpr char knee1_rate[] = "knee1_rate";
+// The rimless wheel's (models/rimless): its hub, its stance spoke's angle θ and rate ω.
+inline constexpr char hub_height[] = "hub_z";  // along the slope normal
+inline constexpr char spoke_angle[] = "theta";
+inline constexpr char spoke_rate[] = "omega";
 }  // namespace trajectory
 namespace events {
 inline constexpr char time[] = "t";

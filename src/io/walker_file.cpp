@@ -21,10 +21,19 @@ using walker_json::shown;
 WalkerFile parse_walker(const std::string& text, const std::string& source, bool allow_out_of_range) {
   const json doc = walker_json::parse_document(text, source);
   if (!doc.is_object()) fail(source, "is " + shown(doc) + ", expected a JSON object at the top level");
+  // A gene walker may say so ('model' "ode_walker", or the registry's other words for it).
+  const bool named_gene = doc.contains("model") && (doc["model"] == "ode_walker" || doc["model"] == "genes" || doc["model"] == "ode");
+  if (doc.contains("model") && !named_gene) {
+    const std::string model = doc["model"].is_string() ? doc["model"].get<std::string>() : shown(doc["model"]);
+    throw NotAGeneWalker("walker file '" + source + "': is a " + model + " walker ('model' is " + shown(doc["model"]) +
+                             "), not a gene walker ('genes': the ODE walker's 11 genes)",
+                         model);
+  }
   if (doc.contains("mechanism"))
-    fail(source, "describes a general mechanism ('mechanism', not 'genes'): only the exact model simulates it "
-                 "(--model kneed)");
-  reject_unknown_keys(doc, {"format", "genes", "slope", "gravity", "options", "theta_max", "provenance", "report"}, source, "");
+    throw NotAGeneWalker("walker file '" + source + "': describes a general mechanism ('mechanism', not 'genes'): only the "
+                             "exact model simulates it, not a gene walker",
+                         "mechanism");
+  reject_unknown_keys(doc, {"format", "model", "genes", "slope", "gravity", "options", "theta_max", "provenance", "report"}, source, "");
   if (doc.contains("format") && doc["format"] != "pdw-walker/1")
     fail(source, "'format' is " + shown(doc["format"]) + ", expected \"pdw-walker/1\"");
   if (!doc.contains("genes")) fail(source, "missing object 'genes' (the 11 genes)");
@@ -76,6 +85,11 @@ WalkerFile parse_walker(const std::string& text, const std::string& source, bool
 WalkerFile load_walker_file(const std::filesystem::path& path, bool allow_out_of_range) {
   const std::string text = walker_json::read_text(path);
   return parse_walker(text, path.string(), allow_out_of_range);
+}
+
+std::string not_evolvable(const NotAGeneWalker& e) {
+  return std::string(e.what()) + ": only a gene walker (model \"ode_walker\", the paper's 11 genes) can be evolved, not a " +
+         e.model + " walker";
 }
 
 json walker_to_json(const Walker& walker) {

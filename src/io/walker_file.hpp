@@ -23,6 +23,15 @@ namespace pdw::io {
 struct WalkerFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// The file is a walker of another model (models/registry.hpp): its 'model' names one, or it
+// describes a mechanism.  What reads only gene walkers (evolve's start, crosscheck) says so.
+struct NotAGeneWalker : WalkerFileError {
+  NotAGeneWalker(const std::string& what, std::string model) : WalkerFileError(what), model(std::move(model)) {}
+  std::string model;  // "mechanism", "rimless_wheel", "simplest", or the unknown name the file gives
+};
+// "... is a rimless_wheel walker ...: only a gene walker (model ode_walker) can be evolved ...": what
+// evolve's start walkers (walker.start_from, --start-from) say of one.
+std::string not_evolvable(const NotAGeneWalker& e);
 
 struct WalkerFile {
   Walker walker;

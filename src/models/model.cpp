@@ -5,8 +5,17 @@
 #include <stdexcept>
 
 #include "analysis/sweep.hpp"
+#include "core/number_text.hpp"
 
 namespace pdw::models {
+
+std::string integrator_settings(double absolute_tolerance, double relative_tolerance, double max_step) {
+  const std::string tolerances = absolute_tolerance == relative_tolerance
+                                     ? significant_text(absolute_tolerance, 3)
+                                     : significant_text(absolute_tolerance, 3) + " (absolute), " +
+                                           significant_text(relative_tolerance, 3) + " (relative)";
+  return "tolerances " + tolerances + ", max step " + significant_text(max_step, 3);
+}
 
 SceneClip Model::scene_clip(const Trajectory& t, double fps) const {
   if (!(fps > 0)) throw std::invalid_argument("scene_clip: fps is " + std::to_string(fps) + ", expected > 0");

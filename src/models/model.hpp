@@ -14,6 +14,7 @@
 // Plain values, no files: a model is built from a walker file's parsed JSON by the registry.
 
 #include <Eigen/Core>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -73,6 +74,18 @@ struct Walk {
   std::vector<std::string> notes;            // what the user should hear about the walk
 };
 
+// Tighter numerical settings, for a verdict that must survive them (pdw certify): the integration
+// tolerances × tolerance_factor and the largest integration step (the time step, for a model that
+// steps at a fixed one) × step_factor.  A setting a model does not have is left alone.
+struct Tightening {
+  double tolerance_factor = 0.01;
+  double step_factor = 0.5;
+};
+
+// "tolerances 1e-12, max step 0.05": an error-controlled integrator's settings in words
+// (numerical_settings() of the models that integrate with one).
+std::string integrator_settings(double absolute_tolerance, double relative_tolerance, double max_step);
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -92,6 +105,10 @@ class Model {
   virtual analysis::StrideMapFamily family() const = 0;
   bool has_exact_jacobian() const { return static_cast<bool>(family().differentiated); }
   virtual Trajectory simulate(const SimulationLimits& limits) const = 0;
+  // The same model at tighter numerical settings (every model integrates with some tolerance or
+  // time step), and its settings in words: "tolerances 1e-12, max step 0.05", "dt 0.001".
+  virtual std::unique_ptr<Model> tightened(const Tightening& tightening) const = 0;
+  virtual std::string numerical_settings() const = 0;
   // The walker file's warnings (genes outside the paper's ranges, when allowed).
   virtual std::vector<std::string> warnings() const { return {}; }
   // The gene walker the model was opened from (its θ gene and push are what `pdw basin` varies),

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "commands/failure.hpp"
@@ -76,17 +78,62 @@ TEST(CertifyCommand, TheJacobianCheckFailsBelowWhatDifferencesCanResolve) {
   EXPECT_NE(c.verdict_line().find("max |J_fd - J|"), std::string::npos) << c.verdict_line();
 }
 
-// A model certify does not take (the rimless wheel) is a bad request that names the file and its model.
-TEST(CertifyCommand, AnotherModelIsRefusedNamingIt) {
+// The rimless wheel has one model: it is certified by the checks that apply, its multiplier the
+// closed form cos² 2α = 0.5 (α = π/8), its Jacobian exact (d ω_next / d ω through the saltation
+// term), and the check can fail when asked for more than central differences resolve.
+TEST(CertifyCommand, TheRimlessWheelIsCertifiedWithItsClosedFormMultiplier) {
+  const pdw_test::TestFolder dir("pdw-commands-certify-rimless");
   CertifyRequest r;
   r.walker.file = pdw_test::walkers + "rimless-wheel.json";
-  try {
-    certify(r);
-    FAIL() << "the rimless wheel was certified";
-  } catch (const pdw::commands::Failure& e) {
-    EXPECT_EQ(e.kind, pdw::commands::Failure::Kind::bad_request);
-    EXPECT_NE(std::string(e.what()).find("rimless-wheel.json is a rimless_wheel walker"), std::string::npos) << e.what();
-  }
+  r.out = dir.path();
+  const auto c = certify(r).certificate;
+  EXPECT_TRUE(c.certified) << c.verdict_line();
+  EXPECT_TRUE(c.exact_only);
+  std::vector<std::string> run, not_applicable;
+  for (const auto& k : c.checks) run.push_back(k.name);
+  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
+  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
+  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_NEAR(c.exact_max_multiplier, 0.5, 1e-9);
+  EXPECT_NEAR(c.jacobian_norm, 0.5, 1e-9);
+  EXPECT_EQ(c.tight_period, 1);
+  EXPECT_LT(c.tight_fixed_point_distance, 1e-12);
+  EXPECT_NE(c.checks.back().detail.find("at tolerances 1e-15, max step 0.005"), std::string::npos) << c.checks.back().detail;
+  EXPECT_NE(c.verdict_line().find("rimless_wheel model; the only one"), std::string::npos) << c.verdict_line();
+  const auto j = nlohmann::json::parse(pdw_test::file_text(dir / "certificate.json"));
+  EXPECT_EQ(j.at("models"), nlohmann::json::array({"rimless_wheel"}));
+  EXPECT_NEAR(j.at("exact").at("max_multiplier").get<double>(), 0.5, 1e-9);
+
+  r.out.clear();
+  r.settings.jacobian_tolerance = 1e-13;  // central differences agree to ~6e-11 here
+  const auto strict = certify(r).certificate;
+  ASSERT_NE(strict.first_failure(), nullptr);
+  EXPECT_EQ(strict.first_failure()->name, "jacobian");
+}
+
+// The simplest walker has no exact Jacobian: its multipliers come from central differences, so
+// its certificate checks the verdict at ten times the difference step instead, and says the
+// Jacobian check does not apply.
+TEST(CertifyCommand, TheSimplestWalkerIsCertifiedAtAnotherDifferenceStep) {
+  const pdw_test::TestFolder dir("pdw-commands-certify-simplest");
+  std::ofstream(dir / "simplest.json") << R"({"model": "simplest", "slope": 0.009})";
+  CertifyRequest r;
+  r.walker.file = (dir / "simplest.json").string();
+  r.out = dir.path();
+  const auto c = certify(r).certificate;
+  EXPECT_TRUE(c.certified) << c.verdict_line();
+  std::vector<std::string> run, not_applicable;
+  for (const auto& k : c.checks) run.push_back(k.name);
+  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
+  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "fd_step", "tolerances"}));
+  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "jacobian"}));
+  EXPECT_EQ(c.exact_period, 1);
+  EXPECT_EQ(c.fd_step_period, 1);
+  EXPECT_NEAR(c.fd_step_max_multiplier, c.exact_max_multiplier, 1e-4);
+  const auto j = nlohmann::json::parse(pdw_test::file_text(dir / "certificate.json"));
+  EXPECT_EQ(j.at("models"), nlohmann::json::array({"simplest"}));
+  EXPECT_EQ(j.at("fd_step").at("period"), 1);
 }
 
 }  // namespace

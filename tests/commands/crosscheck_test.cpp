@@ -35,12 +35,20 @@ TEST(CrosscheckCommand, OneWalkerAtTwoTimeStepsIsTabledAndWritten) {
   EXPECT_EQ(j.at("settings").at("dts"), nlohmann::json({0.002, 0.001}));
 }
 
-TEST(CrosscheckCommand, ABadFileFailsBeforeAnyWork) {
+// A file of one model (the compass gait, a rimless wheel) is a bad request saying what crosscheck
+// compares, before any work.
+TEST(CrosscheckCommand, AFileOfOneModelFailsBeforeAnyWork) {
   CrosscheckRequest r;
   r.walkers = {pdw_test::walkers + "slope0.05-push.json", pdw_test::walkers + "compass-gait.json"};
   std::vector<std::string> notes;
-  EXPECT_THROW(crosscheck(r, [&](const std::string& line) { notes.push_back(line); }), pdw::io::WalkerFileError);
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { crosscheck(r, [&](const std::string& line) { notes.push_back(line); }); },
+                                     "compass-gait.json: walker file '" + pdw_test::walkers +
+                                         "compass-gait.json': describes a general mechanism ('mechanism', not 'genes'): only the "
+                                         "exact model simulates it, not a gene walker: crosscheck compares a gene walker's two "
+                                         "models (the ODE walker and the exact model), and a mechanism walker has one"));
   EXPECT_TRUE(notes.empty()) << notes.front();
+  r.walkers = {pdw_test::walkers + "rimless-wheel.json"};
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { crosscheck(r); }, "is a rimless_wheel walker ('model' is \"rimless_wheel\"), not a gene walker"));
 }
 
 TEST(CrosscheckCommand, BadTimeStepsAreRefusedNamingDts) {

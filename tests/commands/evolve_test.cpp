@@ -120,4 +120,20 @@ TEST(EvolveCommand, AFolderAnotherProcessHoldsIsRefusedNamingItsPid) {
   for (int fd : {ready[0], ready[1], done[0], done[1]}) ::close(fd);
 }
 
+// Only a gene walker can be evolved: a start walker of another model is refused naming the flag,
+// the file, its model and what can be evolved, before the run starts.
+TEST(EvolveCommand, AStartWalkerOfAnotherModelIsRefusedSayingWhatCanBeEvolved) {
+  const pdw_test::TestFolder dir("pdw-commands-evolve-model");
+  EvolveRequest r;
+  r.config = pdw_test::tiny_toml;
+  r.out = dir / "run";
+  r.start_from = {pdw_test::walkers + "rimless-wheel.json"};
+  EXPECT_TRUE(pdw_test::IsBadRequest(
+      [&] { evolve(r); }, "pdw evolve: --start-from " + pdw_test::walkers + "rimless-wheel.json: walker file '" +
+                              pdw_test::walkers + "rimless-wheel.json': is a rimless_wheel walker ('model' is \"rimless_wheel\"), "
+                              "not a gene walker ('genes': the ODE walker's 11 genes): only a gene walker (model \"ode_walker\", "
+                              "the paper's 11 genes) can be evolved, not a rimless_wheel walker"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "evolution.csv"));
+}
+
 }  // namespace

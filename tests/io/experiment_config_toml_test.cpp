@@ -96,5 +96,15 @@ TEST(ExperimentConfigToml, StartWalkersAreReadRelativeToTheConfigFile) {
             std::string::npos);
 }
 
+// walker.start_from names walkers to evolve: a file of another model is refused naming the key,
+// the value, the model and what can be evolved.
+TEST(ExperimentConfigToml, AStartWalkerOfAnotherModelSaysWhatCanBeEvolved) {
+  const std::string root = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
+  const std::string e = toml_error_of("[walker]\nstart_from = [\"" + root + "compass-gait.json\"]\n");
+  EXPECT_NE(e.find("key 'walker.start_from' = \"" + root + "compass-gait.json\": walker file"), std::string::npos) << e;
+  EXPECT_NE(e.find("only a gene walker (model \"ode_walker\", the paper's 11 genes) can be evolved, not a mechanism walker"),
+            std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace pdw::io

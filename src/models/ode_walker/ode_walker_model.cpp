@@ -6,6 +6,7 @@
 #include "io/gait_files.hpp"
 #include "io/walker_file.hpp"
 #include "models/legged_trajectory.hpp"
+#include "core/number_text.hpp"
 #include "model/genes.hpp"
 
 namespace pdw::models::ode_walker {
@@ -35,6 +36,13 @@ class OdeWalkerModel final : public Model {
     const SimSettings s = with_limits(sim_, limits);
     return legged_trajectory(pdw::simulate(file_.walker, s), io::walker_to_json(file_.walker), {{"model", "ode"}}, s);
   }
+  // ODE steps at a fixed time step: no tolerance to tighten.
+  std::unique_ptr<Model> tightened(const Tightening& t) const override {
+    auto tight = std::make_unique<OdeWalkerModel>(*this);
+    tight->sim_.dt *= t.step_factor;
+    return tight;
+  }
+  std::string numerical_settings() const override { return "dt " + significant_text(sim_.dt, 3); }
   std::vector<std::string> warnings() const override { return file_.warnings; }
   std::optional<Walker> genes() const override { return file_.walker; }
 

@@ -30,6 +30,16 @@ class RimlessModel final : public Model {
   analysis::StrideMap stride_map() const override { return rimless_stride_map(w_); }
   analysis::StrideMapFamily family() const override { return rimless_family(w_); }
   Trajectory simulate(const SimulationLimits& limits) const override;
+  std::unique_ptr<Model> tightened(const Tightening& t) const override {
+    auto tight = std::make_unique<RimlessModel>(*this);
+    tight->w_.absolute_tolerance *= t.tolerance_factor;
+    tight->w_.relative_tolerance *= t.tolerance_factor;
+    tight->w_.max_step *= t.step_factor;
+    return tight;
+  }
+  std::string numerical_settings() const override {
+    return integrator_settings(w_.absolute_tolerance, w_.relative_tolerance, w_.max_step);
+  }
   json source() const override {
     return {{"model", name()}, {"walker_file", source_}, {"walker", walker_json()},
             {"settings", {{"absolute_tolerance", w_.absolute_tolerance}, {"relative_tolerance", w_.relative_tolerance},

@@ -30,6 +30,16 @@ class SimplestModel final : public Model {
   analysis::StrideMap stride_map() const override { return analysis::simplest_walker_stride_map(model_); }
   analysis::StrideMapFamily family() const override { return analysis::simplest_walker_family(model_); }
   Trajectory simulate(const SimulationLimits& limits) const override;
+  std::unique_ptr<Model> tightened(const Tightening& t) const override {
+    auto tight = std::make_unique<SimplestModel>(*this);
+    tight->model_.absolute_tolerance *= t.tolerance_factor;
+    tight->model_.relative_tolerance *= t.tolerance_factor;
+    tight->model_.max_step *= t.step_factor;
+    return tight;
+  }
+  std::string numerical_settings() const override {
+    return integrator_settings(model_.absolute_tolerance, model_.relative_tolerance, model_.max_step);
+  }
 
   json source() const override {
     json s = {{"model", "simplest"}, {"slope", model_.slope}, {"gait", gait_}, {"perturbation", perturbation_}};

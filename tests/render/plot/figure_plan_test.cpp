@@ -227,3 +227,46 @@ TEST(Interpolate, LinearInsideClampedOutside) {
 
 }  // namespace
 }  // namespace pdw::plot
+
+namespace pdw::plot {
+namespace {
+
+// Each model's trajectory figures come from its own columns: a rimless wheel's trajectory
+// (models/rimless: t, hub_y, hub_z, theta, omega, spoke, energy) gives the hub's height and the
+// stance spoke's portrait, without warnings about the legs it does not have.
+TEST(PlanFigures, ARimlessWheelsTrajectoryGivesItsHubHeightAndSpokePortrait) {
+  PlotInputs in;
+  in.trajectory_csv = SourceText{"w/trajectory.csv",
+                                 "t,hub_y,hub_z,theta,omega,spoke,energy\n"
+                                 "0,0,0.92,-0.39,1.1,0,1\n0.1,0.1,0.95,-0.25,1.2,0,1\n0.2,0.2,0.96,0.1,1.0,0,1\n"};
+  in.events_csv = SourceText{"w/events.csv", "t,kind,leg\n0.1,heel_strike,1\n"};
+  const FigurePlan plan = plan_figures(in, FigureOptions{});
+  EXPECT_THAT(names(plan), ElementsAre("hub_height", "phase_spoke"));
+  EXPECT_TRUE(plan.warnings.empty()) << plan.warnings.front();
+  EXPECT_THAT(figure(plan, "hub_height").data, HasSubstr("# index 1: heel strikes: t hub_height\n0.1 0.95\n"));
+  EXPECT_THAT(figure(plan, "hub_height").script, HasSubstr("set title 'Hub height'"));
+  EXPECT_THAT(figure(plan, "phase_spoke").data, HasSubstr("stance spoke: angle rate\n-0.39 1.1\n"));
+}
+
+// The compass gait's knees are locked (0 throughout): no knee portrait, listed as skipped; a
+// trajectory of sections with no body (the simplest walker's) has no body height, also listed.
+TEST(PlanFigures, AnAngleThatNeverMovesIsNoCurveAndNoBodyIsNoHeight) {
+  PlotInputs in;
+  in.trajectory_csv = SourceText{"c/trajectory.csv",
+                                 "t,hip_z,hip_angle,hip_rate,knee0,knee0_rate,knee1,knee1_rate\n"
+                                 "0,0.9,0.1,1,0,0,0,0\n0.1,0.91,0.2,0.9,0,0,0,0\n"};
+  FigurePlan plan = plan_figures(in, FigureOptions{});
+  EXPECT_THAT(names(plan), ElementsAre("hip_height", "phase_hip"));
+  EXPECT_TRUE(plan.warnings.empty()) << plan.warnings.front();
+  EXPECT_THAT(plan.skipped, ::testing::Contains("phase_knees: knee 0 does not move in c/trajectory.csv: left out"));
+  EXPECT_THAT(plan.skipped, ::testing::Contains("phase_knees: no angle moves in c/trajectory.csv"));
+
+  in.trajectory_csv = SourceText{"s/trajectory.csv", "t,theta,theta_dot,phi,phi_dot,energy\n0,0.2,-0.2,0.4,0,1\n"};
+  plan = plan_figures(in, FigureOptions{});
+  EXPECT_TRUE(plan.figures.empty());
+  EXPECT_TRUE(plan.warnings.empty()) << plan.warnings.front();
+  EXPECT_THAT(plan.skipped, ::testing::Contains("body height: no column 'hip_z' or 'hub_z' in s/trajectory.csv"));
+}
+
+}  // namespace
+}  // namespace pdw::plot

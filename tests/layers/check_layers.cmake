@@ -1,0 +1,86 @@
+# Fails when a source file #includes a header of its own layer's sibling or of a layer above it:
+# the layers of docs/evolve.md ("Where to change things"), top first, siblings on one line.
+#
+#   cmake -DROOT=<source root> [-DALLOWED=<file>] -P check_layers.cmake
+#
+# Scanned: ROOT/src/<folder>/..., ROOT/render/..., ROOT/analysis/... (.hpp, .cpp, .h).  An include
+# is "folder/..." relative to src/ or the root; includes of no known folder (system headers,
+# Eigen, a file of the same folder by its bare name) are not layers.  ALLOWED lists accepted
+# climbs, one "file -> include" a line ('#' starts a comment, each entry says why).
+cmake_minimum_required(VERSION 3.16)
+set(PDW_LAYERS "app" "commands" "models mpi render" "io" "evolve" "sim ga kneed" "analysis model" "core")
+
+if(NOT ROOT)
+  message(FATAL_ERROR "check_layers: -DROOT=<source root> is required")
+endif()
+
+set(rank 0)
+foreach(line IN LISTS PDW_LAYERS)
+  separate_arguments(words UNIX_COMMAND "${line}")
+  foreach(folder IN LISTS words)
+    set(rank_of_${folder} ${rank})
+  endforeach()
+  math(EXPR rank "${rank} + 1")
+endforeach()
+
+set(allowed "")
+if(ALLOWED AND EXISTS "${ALLOWED}")
+  file(STRINGS "${ALLOWED}" allowed_lines)
+  foreach(l IN LISTS allowed_lines)
+    string(REGEX REPLACE "#.*" "" l "${l}")
+    string(STRIP "${l}" l)
+    if(l)
+      list(APPEND allowed "${l}")
+    endif()
+  endforeach()
+endif()
+
+file(GLOB_RECURSE sources RELATIVE "${ROOT}" "${ROOT}/src/*.[ch]pp" "${ROOT}/src/*.h" "${ROOT}/render/*.[ch]pp"
+     "${ROOT}/analysis/*.[ch]pp")
+set(climbs "")
+set(used_allowed "")
+foreach(source IN LISTS sources)
+  string(REPLACE "/" ";" parts "${source}")
+  list(GET parts 0 top)
+  if(top STREQUAL "src")
+    list(GET parts 1 folder)
+  else()
+    set(folder "${top}")
+  endif()
+  if(NOT DEFINED rank_of_${folder})
+    list(APPEND climbs "${source}: its folder '${folder}' is in no layer (add it to tests/layers/check_layers.cmake and docs/evolve.md)")
+    continue()
+  endif()
+  file(STRINGS "${ROOT}/${source}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[^\"]+\"")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*" "\\1" header "${line}")
+    if(NOT header MATCHES "/")
+      continue()
+    endif()
+    string(REGEX REPLACE "/.*" "" target "${header}")
+    if(NOT DEFINED rank_of_${target} OR target STREQUAL folder)
+      continue()
+    endif()
+    if(rank_of_${target} LESS_EQUAL rank_of_${folder})
+      set(entry "${source} -> ${header}")
+      if(entry IN_LIST allowed)
+        list(APPEND used_allowed "${entry}")
+      else()
+        list(APPEND climbs "${entry}  ('${folder}' may not include '${target}')")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+
+foreach(entry IN LISTS allowed)
+  if(NOT entry IN_LIST used_allowed)
+    list(APPEND climbs "allowed but no longer there (remove it from ${ALLOWED}): ${entry}")
+  endif()
+endforeach()
+
+list(LENGTH sources scanned)
+if(climbs)
+  list(JOIN climbs "\n  " text)
+  message(FATAL_ERROR "check_layers: includes that climb a layer (docs/evolve.md, \"Where to change things\"):\n  ${text}")
+endif()
+message(STATUS "check_layers: ${scanned} files, no include climbs a layer")
