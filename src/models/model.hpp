@@ -85,6 +85,17 @@ struct Tightening {
 // "tolerances 1e-12, max step 0.05": an error-controlled integrator's settings in words
 // (numerical_settings() of the models that integrate with one).
 std::string integrator_settings(double absolute_tolerance, double relative_tolerance, double max_step);
+// The same for a settings value with those three members, and those members tightened.
+template <class Settings>
+std::string integrator_settings(const Settings& s) {
+  return integrator_settings(s.absolute_tolerance, s.relative_tolerance, s.max_step);
+}
+template <class Settings>
+void tighten_integrator(Settings& s, const Tightening& t) {
+  s.absolute_tolerance *= t.tolerance_factor;
+  s.relative_tolerance *= t.tolerance_factor;
+  s.max_step *= t.step_factor;
+}
 
 class Model {
  public:

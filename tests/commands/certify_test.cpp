@@ -18,6 +18,12 @@ namespace {
 using pdw::commands::CertifyRequest;
 using pdw::commands::certify;
 
+std::vector<std::string> names_of(const std::vector<pdw::evolve::CertificateCheck>& checks) {
+  std::vector<std::string> names;
+  for (const auto& k : checks) names.push_back(k.name);
+  return names;
+}
+
 TEST(CertifyCommand, TheCertificateIsWrittenAsReturned) {
   const pdw_test::TestFolder dir("pdw-commands-certify");
   CertifyRequest r;
@@ -46,11 +52,8 @@ TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
   EXPECT_TRUE(c.exact_only);
-  std::vector<std::string> run, not_applicable;
-  for (const auto& k : c.checks) run.push_back(k.name);
-  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
-  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
-  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(names_of(c.checks), (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
+  EXPECT_EQ(names_of(c.not_applicable), (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
   EXPECT_EQ(c.exact_period, 1);
   EXPECT_NEAR(c.exact_max_multiplier, 0.741, 1e-3);  // docs/kneed.md
   EXPECT_LT(c.jacobian_difference, c.settings.jacobian_tolerance);
@@ -89,11 +92,8 @@ TEST(CertifyCommand, TheRimlessWheelIsCertifiedWithItsClosedFormMultiplier) {
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
   EXPECT_TRUE(c.exact_only);
-  std::vector<std::string> run, not_applicable;
-  for (const auto& k : c.checks) run.push_back(k.name);
-  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
-  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
-  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(names_of(c.checks), (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
+  EXPECT_EQ(names_of(c.not_applicable), (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
   EXPECT_EQ(c.exact_period, 1);
   EXPECT_NEAR(c.exact_max_multiplier, 0.5, 1e-9);
   EXPECT_NEAR(c.jacobian_norm, 0.5, 1e-9);
@@ -123,11 +123,8 @@ TEST(CertifyCommand, TheSimplestWalkerIsCertifiedAtAnotherDifferenceStep) {
   r.out = dir.path();
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
-  std::vector<std::string> run, not_applicable;
-  for (const auto& k : c.checks) run.push_back(k.name);
-  for (const auto& k : c.not_applicable) not_applicable.push_back(k.name);
-  EXPECT_EQ(run, (std::vector<std::string>{"periodic", "orbit", "stable", "fd_step", "tolerances"}));
-  EXPECT_EQ(not_applicable, (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "jacobian"}));
+  EXPECT_EQ(names_of(c.checks), (std::vector<std::string>{"periodic", "orbit", "stable", "fd_step", "tolerances"}));
+  EXPECT_EQ(names_of(c.not_applicable), (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "jacobian"}));
   EXPECT_EQ(c.exact_period, 1);
   EXPECT_EQ(c.fd_step_period, 1);
   EXPECT_NEAR(c.fd_step_max_multiplier, c.exact_max_multiplier, 1e-4);

@@ -55,15 +55,10 @@ class MechanismModel final : public Model {
   }
   std::unique_ptr<Model> tightened(const Tightening& t) const override {
     auto tight = std::make_unique<MechanismModel>(*this);
-    tight->walker_.settings.absolute_tolerance *= t.tolerance_factor;
-    tight->walker_.settings.relative_tolerance *= t.tolerance_factor;
-    tight->walker_.settings.max_step *= t.step_factor;
+    tighten_integrator(tight->walker_.settings, t);
     return tight;
   }
-  std::string numerical_settings() const override {
-    const kneed::Settings& s = walker_.settings;
-    return integrator_settings(s.absolute_tolerance, s.relative_tolerance, s.max_step);
-  }
+  std::string numerical_settings() const override { return integrator_settings(walker_.settings); }
   std::vector<std::string> warnings() const override { return file_.warnings; }
   std::optional<Walker> genes() const override { return file_.genes; }
   // The exact model samples its walk at one interval: the frames are the same walk sampled again.

@@ -32,14 +32,10 @@ class RimlessModel final : public Model {
   Trajectory simulate(const SimulationLimits& limits) const override;
   std::unique_ptr<Model> tightened(const Tightening& t) const override {
     auto tight = std::make_unique<RimlessModel>(*this);
-    tight->w_.absolute_tolerance *= t.tolerance_factor;
-    tight->w_.relative_tolerance *= t.tolerance_factor;
-    tight->w_.max_step *= t.step_factor;
+    tighten_integrator(tight->w_, t);
     return tight;
   }
-  std::string numerical_settings() const override {
-    return integrator_settings(w_.absolute_tolerance, w_.relative_tolerance, w_.max_step);
-  }
+  std::string numerical_settings() const override { return integrator_settings(w_); }
   json source() const override {
     return {{"model", name()}, {"walker_file", source_}, {"walker", walker_json()},
             {"settings", {{"absolute_tolerance", w_.absolute_tolerance}, {"relative_tolerance", w_.relative_tolerance},

@@ -32,14 +32,10 @@ class SimplestModel final : public Model {
   Trajectory simulate(const SimulationLimits& limits) const override;
   std::unique_ptr<Model> tightened(const Tightening& t) const override {
     auto tight = std::make_unique<SimplestModel>(*this);
-    tight->model_.absolute_tolerance *= t.tolerance_factor;
-    tight->model_.relative_tolerance *= t.tolerance_factor;
-    tight->model_.max_step *= t.step_factor;
+    tighten_integrator(tight->model_, t);
     return tight;
   }
-  std::string numerical_settings() const override {
-    return integrator_settings(model_.absolute_tolerance, model_.relative_tolerance, model_.max_step);
-  }
+  std::string numerical_settings() const override { return integrator_settings(model_); }
 
   json source() const override {
     json s = {{"model", "simplest"}, {"slope", model_.slope}, {"gait", gait_}, {"perturbation", perturbation_}};
