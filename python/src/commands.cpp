@@ -36,7 +36,11 @@ std::function<void(A...)> hook(py::handle callback) {
 std::string slopes_text(const py::object& slopes) {
   if (py::isinstance<py::str>(slopes)) return slopes.cast<std::string>();
   std::string text;
-  for (const py::handle s : slopes) text += (text.empty() ? "" : ",") + message_text(s.cast<double>());
+  // Appends, not `sep + text`: g++ 12 raises a false -Wrestrict on that form (GCC PR 105651).
+  for (const py::handle s : slopes) {
+    if (!text.empty()) text += ',';
+    text += message_text(s.cast<double>());
+  }
   return text;
 }
 
