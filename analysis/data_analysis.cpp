@@ -10,7 +10,7 @@
 namespace pdw::analysis {
 namespace {
 
-std::string shown(double v) { return significant_text(v, 4); }
+std::string data_shown(double v) { return significant_text(v, 4); }
 
 // The noise floor, and the k it is at: the shortest k whose scatter is within 1.5x the least.
 std::pair<double, int> estimate_noise_floor(const std::vector<Eigen::VectorXd>& x, int max_period) {
@@ -54,10 +54,10 @@ void add_estimate_reasons(DataAnalysis& d) {
     reasons.push_back("no multipliers estimated: " + f.estimate.failure);
     return;
   }
-  const std::string interval = std::string("[").append(shown(f.max_modulus_low)).append(", ").append(shown(f.max_modulus_high)).append("]");
+  const std::string interval = std::string("[").append(data_shown(f.max_modulus_low)).append(", ").append(data_shown(f.max_modulus_high)).append("]");
   reasons.push_back("multipliers estimated by least squares from " + std::to_string(f.estimate.samples) +
-                    " stride pairs: max |lambda| = " + shown(f.estimate.max_modulus) + ", " +
-                    shown(100 * f.confidence) + " % bootstrap interval " + interval);
+                    " stride pairs: max |lambda| = " + data_shown(f.estimate.max_modulus) + ", " +
+                    data_shown(100 * f.confidence) + " % bootstrap interval " + interval);
   if (f.max_modulus_low < 1.0 && f.max_modulus_high >= 1.0)
     reasons.push_back("stability unknown: the interval " + interval + " contains 1");
   if (!f.bias_warning.empty()) reasons.push_back("warning: " + f.bias_warning);
@@ -97,10 +97,10 @@ int sections_needed(const GaitSeries& series, const DataAnalysisSettings& settin
 DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettings& settings) {
   check_consistent(series);
   if (!(settings.noise_factor >= 1))
-    throw std::invalid_argument("data analysis settings: noise_factor = " + shown(settings.noise_factor) +
+    throw std::invalid_argument("data analysis settings: noise_factor = " + data_shown(settings.noise_factor) +
                                 ", expected >= 1");
   if (settings.tolerance && !(*settings.tolerance > 0))
-    throw std::invalid_argument("data analysis settings: tolerance = " + shown(*settings.tolerance) +
+    throw std::invalid_argument("data analysis settings: tolerance = " + data_shown(*settings.tolerance) +
                                 ", expected > 0");
   DataAnalysis d;
   AnalysisSettings s = settings.gait;
@@ -137,9 +137,9 @@ DataAnalysis analyse_sections(const GaitSeries& series, const DataAnalysisSettin
   if (half_differs || d.period_at_double_tolerance != d.gait.period) {
     d.verdict.stable = false;  // periodic_and_stable() is false: the period is the tolerance's, not the data's
     d.verdict.reasons.push_back("the period depends on the tolerance: " + std::to_string(d.period_at_half_tolerance) +
-                                " at " + shown(0.5 * s.periodicity_tolerance) + ", " + std::to_string(d.gait.period) + " at " +
-                                shown(s.periodicity_tolerance) + ", " + std::to_string(d.period_at_double_tolerance) + " at " +
-                                shown(2 * s.periodicity_tolerance) + " (0: none)");
+                                " at " + data_shown(0.5 * s.periodicity_tolerance) + ", " + std::to_string(d.gait.period) + " at " +
+                                data_shown(s.periodicity_tolerance) + ", " + std::to_string(d.period_at_double_tolerance) + " at " +
+                                data_shown(2 * s.periodicity_tolerance) + " (0: none)");
   }
   return d;
 }

@@ -9,17 +9,17 @@
 namespace pdw::analysis {
 namespace {
 
-std::string shown(double v) { return significant_text(v, 3); }
+std::string check_shown(double v) { return significant_text(v, 3); }
 
 }  // namespace
 
 std::string JacobianCheck::detail() const {
-  if (!failure.empty()) return "the check at difference step " + shown(check_step) + " failed: " + failure;
-  return "max |lambda| " + shown(max_modulus) + " at difference step " + shown(step) + ", " + shown(check_max_modulus) +
-         " at " + shown(check_step) + ": they differ by " + shown(multiplier_difference) +
-         (multiplier_difference <= tolerance ? " <= " : " > ") + "tolerance " + shown(tolerance) +
+  if (!failure.empty()) return "the check at difference step " + check_shown(check_step) + " failed: " + failure;
+  return "max |lambda| " + check_shown(max_modulus) + " at difference step " + check_shown(step) + ", " + check_shown(check_max_modulus) +
+         " at " + check_shown(check_step) + ": they differ by " + check_shown(multiplier_difference) +
+         (multiplier_difference <= tolerance ? " <= " : " > ") + "tolerance " + check_shown(tolerance) +
          ((max_modulus < 1.0) != (check_max_modulus < 1.0) ? " and lie on either side of 1" : "") +
-         " (Jacobians differ by " + shown(jacobian_difference) + " relative)";
+         " (Jacobians differ by " + check_shown(jacobian_difference) + " relative)";
 }
 
 JacobianCheck check_jacobian(const StrideMap& map, const FixedPointResult& fp, int k, const AnalysisSettings& settings) {

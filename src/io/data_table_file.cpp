@@ -32,7 +32,7 @@ bool ignored(std::string_view line) {
   return t.empty() || t.front() == '#';
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& what) { throw InputError(source + ": " + what); }
+[[noreturn]] void table_fail(const std::string& source, const std::string& what) { throw InputError(source + ": " + what); }
 
 std::string shown_cell(std::string_view cell) {
   std::string s(cell.substr(0, 40));
@@ -46,18 +46,18 @@ double number(std::string_view cell, const std::string& source, std::size_t line
   if (!cell.empty() && cell.front() == '+') ++first;  // from_chars takes no '+'
   const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), v);
   const std::string where = "line " + std::to_string(line) + ", column '" + column + "': ";
-  if (cell.empty()) fail(source, where + "empty cell, expected a number");
-  if (ec == std::errc::result_out_of_range) fail(source, where + shown_cell(cell) + " is out of the range of a double");
-  if (ec != std::errc() || end != cell.data() + cell.size()) fail(source, where + shown_cell(cell) + " is not a number");
-  if (!std::isfinite(v)) fail(source, where + shown_cell(cell) + " is not a finite number");
+  if (cell.empty()) table_fail(source, where + "empty cell, expected a number");
+  if (ec == std::errc::result_out_of_range) table_fail(source, where + shown_cell(cell) + " is out of the range of a double");
+  if (ec != std::errc() || end != cell.data() + cell.size()) table_fail(source, where + shown_cell(cell) + " is not a number");
+  if (!std::isfinite(v)) table_fail(source, where + shown_cell(cell) + " is not a finite number");
   return v;
 }
 
 void check_header(analysis::DataTable& t) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < t.columns.size(); ++i) {
-    if (t.columns[i].empty()) fail(t.source, "column " + std::to_string(i + 1) + " of the header has no name");
-    if (!seen.insert(t.columns[i]).second) fail(t.source, "the header names column '" + t.columns[i] + "' twice");
+    if (t.columns[i].empty()) table_fail(t.source, "column " + std::to_string(i + 1) + " of the header has no name");
+    if (!seen.insert(t.columns[i]).second) table_fail(t.source, "the header names column '" + t.columns[i] + "' twice");
   }
 }
 
@@ -72,7 +72,7 @@ analysis::DataTable parse_csv_table(std::istream& in, const std::string& source,
     ++number_of_line;
     if (!ignored(line)) break;
   }
-  if (ignored(line)) fail(source, "no header row (expected column names, e.g. 'time,theta,theta_rate')");
+  if (ignored(line)) table_fail(source, "no header row (expected column names, e.g. 'time,theta,theta_rate')");
   for (auto c : cells(line)) t.columns.emplace_back(c);
   check_header(t);
   const std::size_t width = t.columns.size();
@@ -88,13 +88,13 @@ analysis::DataTable parse_csv_table(std::istream& in, const std::string& source,
     }
     const auto row = cells(line);
     if (row.size() != width)
-      fail(source, "line " + std::to_string(number_of_line) + " has " + std::to_string(row.size()) + " cells, the header " +
+      table_fail(source, "line " + std::to_string(number_of_line) + " has " + std::to_string(row.size()) + " cells, the header " +
                        std::to_string(width) + " (ragged rows)");
     for (std::size_t c = 0; c < width; ++c) t.values.push_back(number(row[c], source, number_of_line, t.columns[c]));
     if (skipped) t.lines.push_back(number_of_line);
   }
-  if (in.bad()) fail(source, "read error after line " + std::to_string(number_of_line));
-  if (t.rows() == 0) fail(source, "a header but no rows of numbers");
+  if (in.bad()) table_fail(source, "read error after line " + std::to_string(number_of_line));
+  if (t.rows() == 0) table_fail(source, "a header but no rows of numbers");
   return t;
 }
 
@@ -103,50 +103,50 @@ analysis::DataTable parse_json_table(const std::string& text, const std::string&
   try {
     j = parse_json_input(text);
   } catch (const InputError& e) {
-    fail(source, e.what());
+    table_fail(source, e.what());
   }
   analysis::DataTable t;
   t.source = source;
-  if (!j.is_object()) fail(source, "expected an object {\"columns\": [...], \"rows\": [[...], ...]}");
+  if (!j.is_object()) table_fail(source, "expected an object {\"columns\": [...], \"rows\": [[...], ...]}");
   auto numbers = [&](const nlohmann::json& row, std::size_t r, const char* what, std::size_t expected) {
     const std::string at = std::string(what) + "[" + std::to_string(r) + "]";
-    if (!row.is_array()) fail(source, at + " is not an array");
+    if (!row.is_array()) table_fail(source, at + " is not an array");
     if (row.size() != expected)
-      fail(source, at + " has " + std::to_string(row.size()) + " numbers, expected " + std::to_string(expected) + " (ragged rows)");
+      table_fail(source, at + " has " + std::to_string(row.size()) + " numbers, expected " + std::to_string(expected) + " (ragged rows)");
     std::vector<double> out;
     for (std::size_t c = 0; c < row.size(); ++c) {
-      if (!row[c].is_number()) fail(source, at + "[" + std::to_string(c) + "] = " + row[c].dump() + " is not a number");
+      if (!row[c].is_number()) table_fail(source, at + "[" + std::to_string(c) + "] = " + row[c].dump() + " is not a number");
       out.push_back(row[c].get<double>());
     }
     return out;
   };
   if (j.contains("sections")) {  // pdw analyse's gait.json
     if (!j.contains("section_coordinates") || !j["section_coordinates"].is_array())
-      fail(source, "a gait.json needs section_coordinates");
+      table_fail(source, "a gait.json needs section_coordinates");
     t.columns.push_back("time");
     for (const auto& c : j["section_coordinates"]) {
-      if (!c.is_string()) fail(source, "section_coordinates holds " + c.dump() + ", expected names");
+      if (!c.is_string()) table_fail(source, "section_coordinates holds " + c.dump() + ", expected names");
       t.columns.push_back(c.get<std::string>());
     }
     check_header(t);
     const auto& sections = j["sections"];
     const auto& times = j.value("heel_strike_times", nlohmann::json::array());
     if (!sections.is_array() || !times.is_array() || times.size() != sections.size())
-      fail(source, "sections and heel_strike_times must be arrays of the same length");
+      table_fail(source, "sections and heel_strike_times must be arrays of the same length");
     for (std::size_t r = 0; r < sections.size(); ++r) {
       const auto x = numbers(sections[r], r, "sections", t.columns.size() - 1);
-      if (!times[r].is_number()) fail(source, "heel_strike_times[" + std::to_string(r) + "] is not a number");
+      if (!times[r].is_number()) table_fail(source, "heel_strike_times[" + std::to_string(r) + "] is not a number");
       t.values.push_back(times[r].get<double>());
       t.values.insert(t.values.end(), x.begin(), x.end());
     }
   } else {
     if (!j.contains("columns") || !j["columns"].is_array() || !j.contains("rows") || !j["rows"].is_array())
-      fail(source, "expected {\"columns\": [...], \"rows\": [[...], ...]}");
+      table_fail(source, "expected {\"columns\": [...], \"rows\": [[...], ...]}");
     for (const auto& c : j["columns"]) {
-      if (!c.is_string()) fail(source, "columns holds " + c.dump() + ", expected names");
+      if (!c.is_string()) table_fail(source, "columns holds " + c.dump() + ", expected names");
       t.columns.push_back(c.get<std::string>());
     }
-    if (t.columns.empty()) fail(source, "no columns");
+    if (t.columns.empty()) table_fail(source, "no columns");
     check_header(t);
     const auto& rows = j["rows"];
     for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -154,7 +154,7 @@ analysis::DataTable parse_json_table(const std::string& text, const std::string&
       t.values.insert(t.values.end(), x.begin(), x.end());
     }
   }
-  if (t.rows() == 0) fail(source, "no rows of numbers");
+  if (t.rows() == 0) table_fail(source, "no rows of numbers");
   t.row_word = j.contains("sections") ? "sections" : "rows";
   return t;
 }
@@ -163,9 +163,9 @@ analysis::DataTable read_data_table(const std::filesystem::path& file) {
   const std::string source = file.string();
   if (file.extension() == ".json") return parse_json_table(read_input_file(file, kMaxJsonTableBytes, "JSON table"), source);
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) fail(source, "is a folder, expected a file");
+  if (std::filesystem::is_directory(file, ec)) table_fail(source, "is a folder, expected a file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) fail(source, "cannot be opened");
+  if (!in) table_fail(source, "cannot be opened");
   // A first pass counts the lines, so the numbers are stored once, in a block of the right size
   // (a growing vector would peak at 1.5 - 3x).
   std::size_t lines = 0;

@@ -58,7 +58,7 @@ TEST(MechanismFile, TheShippedCompassGaitReads) {
     load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/compass-gait.json");
     FAIL();
   } catch (const WalkerFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("--model kneed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("only the exact model simulates it"), std::string::npos) << e.what();
   }
 }
 

@@ -11,7 +11,7 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 
 # Every file two run folders hold, compared byte for byte (timing.csv holds wall times).
 same_files() {
-  diff -r -q -x timing.csv "$1" "$2" > "$work/diff.txt" || { cat "$work/diff.txt" >&2; fail "$1 and $2 differ"; }
+  diff -r -q -x timing.csv -x .pdw.lock "$1" "$2" > "$work/diff.txt" || { cat "$work/diff.txt" >&2; fail "$1 and $2 differ"; }
   local n && n=$(find "$1" -type f ! -name timing.csv | wc -l)
   ((n >= 5)) || fail "$1 holds only $n files"
   echo "ok: $1 = $2 ($n files)"
