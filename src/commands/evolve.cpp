@@ -18,6 +18,9 @@ ExistingRun existing_run(bool resume, bool force) {
 
 evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const std::filesystem::path& out,
                                   ExistingRun existing, const EvolveProgress& progress) {
+  evolve::RunOptions options;
+  // Before the lock creates the folder: a job refused for its rank count leaves nothing behind.
+  options.evaluator = mpi::mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
   const io::FolderLock lock(out);
   io::RunFolder folder(out);
   folder.remove_stale_temporaries();  // what killed runs left
@@ -28,8 +31,6 @@ evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const 
                         "): a fresh run would overwrite it; resume it, or replace it");
     folder.clear_run();
   }
-  evolve::RunOptions options;
-  options.evaluator = mpi::mpi_evaluators(config.ga.population, out);  // empty unless under mpirun
   options.resume = existing == ExistingRun::resume;
   options.on_generation = progress.on_generation;
   options.on_phase_end = progress.on_phase_end;

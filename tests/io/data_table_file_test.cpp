@@ -129,6 +129,11 @@ double growth_kib_reading(const std::filesystem::path& file, std::size_t& rows, 
 // 300,000 rows of 5 %.17g cells (~28 MB of text) parse in the memory of their numbers (12 MB, 8
 // bytes a cell): reading the text whole first would need both.
 TEST(DataTableFile, LargeCsvIsStreamed) {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan pads every allocation and keeps freed blocks in quarantine, so the process's growth
+  // measures ASan rather than the reader; the release build's run of this test checks the bound.
+  GTEST_SKIP() << "memory growth is not the reader's under AddressSanitizer";
+#endif
   const auto file = std::filesystem::temp_directory_path() / "pdw_large_table.csv";
   {
     std::ofstream out(file);
