@@ -81,8 +81,8 @@ analysis::DataTable parse_csv_table(std::istream& in, const std::string& source,
   while (std::getline(in, line)) {
     ++number_of_line;
     if (ignored(line)) {
-      if (!skipped)
-        for (std::size_t r = 0; r < t.rows(); ++r) t.lines.push_back(t.line(r));
+      if (!skipped)  // the rows so far sat on lines 2, 3, ...: record them before the first gap
+        for (std::size_t r = 0, n = t.rows(); r < n; ++r) t.lines.push_back(r + 2);
       skipped = true;
       continue;
     }

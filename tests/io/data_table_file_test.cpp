@@ -48,6 +48,18 @@ TEST(DataTableFile, CsvWithCommentsSpacesAndCrlf) {
   EXPECT_EQ(t.line(1), 6u);
 }
 
+// Three rows before the first blank line: their lines are recorded when the gap comes (the
+// fuzzer under ASan found them read from the list being filled).
+TEST(DataTableFile, RowsBeforeAGapKeepTheirLines) {
+  std::istringstream in("a,b\n1,2\n3,4\n5,6\n\n7,8\n");
+  const auto t = parse_csv_table(in, "walk.csv");
+  ASSERT_EQ(t.rows(), 4u);
+  EXPECT_EQ(t.line(0), 2u);
+  EXPECT_EQ(t.line(1), 3u);
+  EXPECT_EQ(t.line(2), 4u);
+  EXPECT_EQ(t.line(3), 6u);
+}
+
 TEST(DataTableFile, BadCsvGetsItsLineColumnAndCell) {
   EXPECT_EQ(csv_error("a,b\n1,2\n3\n"), "walk.csv: line 3 has 1 cells, the header 2 (ragged rows)");
   EXPECT_EQ(csv_error("a,b\n1,2,3\n"), "walk.csv: line 2 has 3 cells, the header 2 (ragged rows)");
