@@ -18,6 +18,10 @@ namespace {
 using pdw::commands::CertifyRequest;
 using pdw::commands::certify;
 
+// What a model with an exact Jacobian and one implementation is certified by, and what does not apply.
+const std::vector<std::string> one_model_checks{"periodic", "orbit", "stable", "jacobian", "tolerances"};
+const std::vector<std::string> one_model_not_applicable{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"};
+
 std::vector<std::string> names_of(const std::vector<pdw::evolve::CertificateCheck>& checks) {
   std::vector<std::string> names;
   for (const auto& k : checks) names.push_back(k.name);
@@ -52,8 +56,8 @@ TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
   EXPECT_TRUE(c.exact_only);
-  EXPECT_EQ(names_of(c.checks), (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
-  EXPECT_EQ(names_of(c.not_applicable), (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(names_of(c.checks), one_model_checks);
+  EXPECT_EQ(names_of(c.not_applicable), one_model_not_applicable);
   EXPECT_EQ(c.exact_period, 1);
   EXPECT_NEAR(c.exact_max_multiplier, 0.741, 1e-3);  // docs/kneed.md
   EXPECT_LT(c.jacobian_difference, c.settings.jacobian_tolerance);
@@ -92,8 +96,8 @@ TEST(CertifyCommand, TheRimlessWheelIsCertifiedWithItsClosedFormMultiplier) {
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
   EXPECT_TRUE(c.exact_only);
-  EXPECT_EQ(names_of(c.checks), (std::vector<std::string>{"periodic", "orbit", "stable", "jacobian", "tolerances"}));
-  EXPECT_EQ(names_of(c.not_applicable), (std::vector<std::string>{"exact_period", "exact_multipliers", "exact_fixed_point", "dt", "fd_step"}));
+  EXPECT_EQ(names_of(c.checks), one_model_checks);
+  EXPECT_EQ(names_of(c.not_applicable), one_model_not_applicable);
   EXPECT_EQ(c.exact_period, 1);
   EXPECT_NEAR(c.exact_max_multiplier, 0.5, 1e-9);
   EXPECT_NEAR(c.jacobian_norm, 0.5, 1e-9);
