@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/field_error.hpp"
 #include "core/number_text.hpp"
 
 namespace pdw::analysis {
@@ -15,8 +16,8 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-[[noreturn]] void fail(const DataTable& t, const std::string& what) {
-  throw std::invalid_argument((t.source.empty() ? std::string("data") : t.source) + ": " + what);
+[[noreturn]] void fail(const DataTable& t, const Message& what) {
+  throw FieldError((t.source.empty() ? std::string("data") : t.source) + ": " + what);
 }
 
 }  // namespace
@@ -71,7 +72,7 @@ void check_analysable(const DataTable& t, const std::vector<int>& columns) {
     for (std::size_t r = 1; r < n && constant; ++r) constant = t.at(r, c) == t.at(0, c);
     if (constant && n > 1)
       fail(t, "column '" + t.columns[c] + "' is " + exact_text(t.at(0, c)) + " in every row: a constant "
-              "coordinate carries no dynamics (leave it out, e.g. with --columns)");
+              "coordinate carries no dynamics (leave it out, e.g. with " + field("columns") + ")");
   }
 }
 

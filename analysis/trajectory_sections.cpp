@@ -5,13 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/field_error.hpp"
 #include "core/number_text.hpp"
 
 namespace pdw::analysis {
 namespace {
 
 [[noreturn]] void bad_event(const std::string& text, const std::string& why) {
-  throw std::invalid_argument("--event '" + text + "': " + why +
+  throw FieldError(field("event") + " '" + text + "': " + why +
                               " (expected \"COLUMN crosses VALUE [up|down]\" or \"COLUMN switches [up|down]\")");
 }
 

@@ -62,7 +62,7 @@ Gait analyse_data(const std::string& file, const py::object& tolerance, const py
   if (!tolerance.is_none()) r.tolerance = checked_number(tolerance, "tolerance", 1e-15, 1, "section units");
   r.bootstrap_samples = checked_integer(bootstrap_samples, "bootstrap_samples", 10, 100000, "");
   r.seed = static_cast<std::uint64_t>(checked_integer(seed, "seed", 0, std::numeric_limits<int>::max(), ""));
-  commands::AnalyseDataResult a = keyworded({{"--data", "walker"}, {"--tolerance", "tolerance"}}, [&] { return commands::analyse_data(r); });
+  commands::AnalyseDataResult a = keyworded({{"data", "walker"}}, [&] { return commands::analyse_data(r); });
   return {"", std::move(a.sections->gait), std::move(a.verdict), std::move(a.gait)};
 }
 

@@ -11,7 +11,7 @@
 #include <pybind11/complex.h>
 
 #include <Eigen/Core>
-#include <cctype>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -77,21 +77,20 @@ double checked_number(const py::object& value, const std::string& keyword, doubl
 // callback's exception) is thrown through the C++ call, which unwinds, and raised in Python.
 void check_signals();
 
-// A command's work without the GIL.  The commands name the CLI's flags in their messages
-// ("--slopes ..."); a Failure's message is raised with each flag renamed to its keyword, so a
-// Python user reads "slopes ...".
+// A command's work without the GIL.  The library's messages name a request's fields as the request
+// does (core/field_error.hpp: "slopes '0.1:0.05:0.01': ..."), which is the keyword's name but for
+// the fields in `keywords` (field -> keyword: render's frames_dir is frames=); a Failure is raised
+// with each field named by its keyword.
 template <class F>
-auto keyworded(const std::vector<std::pair<std::string, std::string>>& flags, F&& work) {
+auto keyworded(const std::map<std::string, std::string>& keywords, F&& work) {
   try {
     py::gil_scoped_release released;
     return work();
   } catch (const commands::Failure& e) {
-    std::string message = e.what();
-    for (const auto& [flag, keyword] : flags)
-      for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at + keyword.size()))
-        if (at + flag.size() == message.size() || !(std::isalnum(static_cast<unsigned char>(message[at + flag.size()])) || message[at + flag.size()] == '-'))
-          message.replace(at, flag.size(), keyword);
-    throw commands::Failure(e.kind, message);
+    throw commands::Failure(e.kind, e.message().text([&keywords](const std::string& field) {
+      const auto k = keywords.find(field);
+      return k == keywords.end() ? field : k->second;
+    }));
   }
 }
 

@@ -1,8 +1,8 @@
 // pdw.sweep, pdw.certify, pdw.basin, pdw.evolve and pdw.render: the command functions of
 // src/commands with their requests built from keywords, returning the documents their files hold
 // (sweep.json, certificate.json, basin.json) as Python objects.  The commands check their requests
-// and name the CLI's flags in their messages ("--slopes ..."); here the flags are renamed to the
-// keywords they came from, so a Python user reads "slopes ...".  Evolve and render report progress:
+// and name the request's fields in their messages ("slopes ..."), which are the keywords here but
+// for render's frames (the request's frames_dir).  Evolve and render report progress:
 // there the GIL is taken back, the user's callback called and Ctrl-C honoured.
 
 #include "bindings.hpp"
@@ -61,9 +61,7 @@ py::object sweep(const py::object& walker, const py::object& slopes, const std::
   r.settings.follow_branches = follow_branches;
   r.settings.brute_force = brute_force;
   r.walk_steps = checked_integer(walk_steps, "walk_steps", 1, 10000000, "steps");
-  const auto out = keyworded({{"--slopes", "slopes"}, {"--start-slope", "start_slope"}, {"--max-period", "max_period"},
-                              {"--walk-steps", "walk_steps"}, {"--model", "model"}},
-                             [&] { return commands::sweep(r); });
+  const auto out = keyworded({}, [&] { return commands::sweep(r); });
   py::dict d = python_of(out.sweep);
   d["report"] = out.report;
   return d;
@@ -88,7 +86,7 @@ py::object basin(const Walker& walker, const std::string& theta, const std::stri
   r.settings.tolerance = checked_number(tolerance, "tolerance", 1e-15, 1, "section units");
   r.settings.threads = static_cast<std::size_t>(checked_integer(threads, "threads", 0, 4096, "threads"));
   r.settings.sim = walker.options().sim;
-  const auto out = keyworded({{"--theta", "theta"}, {"--push", "push"}, {"--model", "model"}}, [&] { return commands::basin(r); });
+  const auto out = keyworded({}, [&] { return commands::basin(r); });
   // basin.json's document, with the source `pdw basin --out` gives it.
   const evolve::BasinSettings& s = out.settings;
   const nlohmann::json source{{"walker_file", walker.origin()}, {"theta", theta}, {"push", push}, {"dt", s.sim.dt},
@@ -136,8 +134,7 @@ void render(const Walker& walker, const std::string& mp4, const std::string& fra
     const auto told = hook<const std::string&, long, long>(callback);
     return [told, what](long done, long total) { told(what, done, total); };
   };
-  keyworded({{"--size", "size"}, {"--camera", "camera"}, {"--out", "mp4"}, {"--frames", "frames"}, {"--filmstrip", "filmstrip"}},
-            [&] { commands::render_walker(r, output); return 0; });
+  keyworded({{"frames_dir", "frames"}}, [&] { commands::render_walker(r, output); return 0; });
 }
 #endif
 

@@ -54,7 +54,7 @@ Simulation simulate(const Walker& walker, const py::object& steps, const py::obj
   if (!seconds.is_none()) r.seconds = checked_number(seconds, "seconds", 0, 1e7, "time units");
   r.sample_interval = checked_number(sample_interval, "sample_interval", 1e-6, 1e6, "time units");
   commands::SimulateResult result;
-  result = keyworded({{"--steps", "steps"}, {"--seconds", "seconds"}}, [&] { return commands::simulate(walker.model(), r, walker.origin()); });
+  result = keyworded({}, [&] { return commands::simulate(walker.model(), r, walker.origin()); });
   return Simulation(std::move(result), walker.shared_model());
 }
 

@@ -33,11 +33,11 @@ std::vector<Format> parse_formats(std::string_view list) {
     } else if (item == "svg") {
       f = Format::svg;
     } else {
-      throw OptionError("--format: '" + std::string(item) +
+      throw OptionError(field("formats") + ": '" + std::string(item) +
                         "' is not a figure format (expected png, svg or png,svg)");
     }
     if (std::find(formats.begin(), formats.end(), f) != formats.end()) {
-      throw OptionError("--format: '" + std::string(item) + "' is listed twice");
+      throw OptionError(field("formats") + ": '" + std::string(item) + "' is listed twice");
     }
     formats.push_back(f);
     if (comma == std::string_view::npos) break;
@@ -49,7 +49,7 @@ std::vector<Format> parse_formats(std::string_view list) {
 FigureSize parse_size(std::string_view text) {
   const auto size = parse_pixel_size(text);
   if (!size || size->width < 64 || size->width > 8192 || size->height < 64 || size->height > 8192)
-    throw OptionError("--size: '" + std::string(text) + "' is not WxH with 64 <= W, H <= 8192 (e.g. 800x600)");
+    throw OptionError(field("size") + ": '" + std::string(text) + "' is not WxH with 64 <= W, H <= 8192 (e.g. 800x600)");
   return {size->width, size->height};
 }
 

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/field_error.hpp"
+
 namespace pdw::plot {
 
 enum class Format { png, svg };
@@ -32,8 +34,9 @@ struct Figure {
   std::vector<std::string> output_files() const;  // "name.png", "name.svg" in format order
 };
 
-struct OptionError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+// A figure option that does not parse; the message names its field (formats, size).
+struct OptionError : FieldError {
+  using FieldError::FieldError;
 };
 
 // "png,svg", "svg", ... (no duplicates, at least one).  Throws OptionError naming the bad item.

@@ -49,9 +49,9 @@ bool has_complete_step(const SceneClip& clip) {
   return heel >= 2;
 }
 
-void check_folder_writable(const fs::path& dir, const std::string& option) {
-  if (!fs::is_directory(dir)) throw VideoJobError(option + ": folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw VideoJobError(option + ": folder " + dir.string() + " is not writable");
+void check_folder_writable(const fs::path& dir, const std::string& name) {
+  if (!fs::is_directory(dir)) throw VideoJobError(field(name) + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw VideoJobError(field(name) + ": folder " + dir.string() + " is not writable");
 }
 
 fs::path folder_of(const fs::path& p) { return p.parent_path().empty() ? fs::path(".") : p.parent_path(); }
@@ -79,22 +79,23 @@ void check_video_job(const VideoJob& job) {
     throw VideoJobError(e.what());
   }
   if (job.mp4.empty() && job.frames_dir.empty() && job.filmstrip.empty())
-    throw VideoJobError("nothing to write: give --out FILE.mp4, --frames DIR and/or --filmstrip FILE.png");
+    throw VideoJobError("nothing to write: give " + field("mp4") + " FILE.mp4, " + field("frames_dir") + " DIR and/or " + field("filmstrip") +
+                        " FILE.png");
   // 0 was once taken for "the default" (10 time units) and NaN for anything: now neither passes.
   if (job.steps < 0 || (job.steps == 0 && !(job.seconds > 0 && std::isfinite(job.seconds))))
-    throw VideoJobError("nothing to simulate: expected --seconds > 0 or --steps >= 1");
+    throw VideoJobError("nothing to simulate: expected " + field("seconds") + " > 0 or " + field("steps") + " >= 1");
   // Check every output before simulating.
   try {
     if (!job.mp4.empty()) preflight_mp4(job.mp4, job.render);
   } catch (const std::exception& e) {
-    throw VideoJobError(std::string("--out: ") + e.what());
+    throw VideoJobError(field("mp4") + ": " + e.what());
   }
   if (!job.frames_dir.empty()) {
     std::error_code ec;
     fs::create_directories(job.frames_dir, ec);
-    check_folder_writable(job.frames_dir, "--frames");
+    check_folder_writable(job.frames_dir, "frames_dir");
   }
-  if (!job.filmstrip.empty()) check_folder_writable(folder_of(job.filmstrip), "--filmstrip");
+  if (!job.filmstrip.empty()) check_folder_writable(folder_of(job.filmstrip), "filmstrip");
 }
 
 VideoClips simulate_video(const VideoJob& job) {
@@ -123,7 +124,7 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
   try {
     choose_filmstrip_tiles(c.filmstrip_clip(), job.tiles);
   } catch (const std::invalid_argument& e) {
-    throw NoCompleteStep(std::string("--filmstrip: ") + e.what());
+    throw NoCompleteStep(field("filmstrip") + ": " + e.what());
   }
 }
 
@@ -152,7 +153,7 @@ void write_video_filmstrip(const VideoJob& job, const VideoClips& clips) {
   try {
     write_png(job.filmstrip, render_filmstrip(clips.filmstrip_clip(), job.render, strip));
   } catch (const std::invalid_argument& e) {
-    throw NoCompleteStep(std::string("--filmstrip: ") + e.what());
+    throw NoCompleteStep(field("filmstrip") + ": " + e.what());
   }
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/field_error.hpp"
 #include "render/video/render_settings.hpp"
 #include "core/scene.hpp"
 
@@ -55,13 +56,13 @@ struct VideoJob {
 };
 
 // A job that cannot run (bad settings, nothing to write, an output that cannot be written); the
-// message names the option (--out, --frames, --filmstrip) where there is one.
-struct VideoJobError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+// message names the job's field (mp4, frames_dir, filmstrip) where there is one.
+struct VideoJobError : FieldError {
+  using FieldError::FieldError;
 };
 // A filmstrip of a walker that never completes a step (it fell or stalled first).
-struct NoCompleteStep : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct NoCompleteStep : std::runtime_error, NamesFields {
+  explicit NoCompleteStep(const Message& what) : std::runtime_error(what.text()), NamesFields(what) {}
 };
 
 // Everything that can fail before the simulation: the settings, and that every output can be

@@ -1,6 +1,7 @@
 // `pdw plot DIR [--format png,svg] [--size WxH]`: draws every gnuplot figure that the outputs in
 // DIR call for (commands::plot_outputs) and lists what it drew, skipped and warned about.
 #include "app/command_registry.hpp"
+#include "app/field_flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/plot.hpp"
 
@@ -29,6 +30,7 @@ void add_plot(CLI::App& app) {
   auto* cmd = app.add_subcommand("plot", "Draw the gnuplot figures (PNG, SVG, .gp, .dat) for the outputs found in DIR");
   cmd->add_option("DIR", a->dir, "Folder with the outputs of pdw evolve / simulate / analyse; figures go to DIR/figures")->required();
   cmd->add_option("--format", a->formats, "Image formats, comma separated: png, svg")->capture_default_str();
+  pdw::app::flag_sets_field(*cmd, "--format", "formats");
   cmd->add_option("--size", a->size, "Image size WxH in pixels")->capture_default_str();
   cmd->add_option("--gnuplot", a->gnuplot, "The gnuplot program to run")->capture_default_str();
   cmd->callback([a] { run_plot(*a); });

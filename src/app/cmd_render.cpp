@@ -4,6 +4,7 @@
 // commands::render_walker, this file defines the flags.
 #if defined(PDW_HAS_RENDER)
 #include "app/command_registry.hpp"
+#include "app/field_flags.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/render.hpp"
@@ -30,6 +31,8 @@ void add_render(CLI::App& app) {
   cmd->add_option("--crf", job.render.crf, "libx264 constant rate factor (0..51, lower = better)")->capture_default_str();
   cmd->add_option("--frames", job.frames_dir, "Also write every frame as a PNG into this folder");
   cmd->add_option("--filmstrip", job.filmstrip, "Write one step as a row of frames (PNG), heel and knee strikes marked");
+  pdw::app::flag_sets_field(*cmd, "--out", "mp4");
+  pdw::app::flag_sets_field(*cmd, "--frames", "frames_dir");
   cmd->add_option("--tiles", job.tiles, "Frames in the filmstrip")->capture_default_str();
   cmd->add_option("--camera", a->camera, "follow (the camera moves with the hip) or fixed")->capture_default_str();
   cmd->add_option("--distance", job.render.camera.distance, "Camera distance (0 = automatic)")->capture_default_str();

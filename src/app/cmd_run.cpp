@@ -1,6 +1,7 @@
 // pdw run: the main job in one folder (evolve, analyse and certify, simulate, render, figures,
 // report); the pipeline is commands::run.  This file defines the flags and prints each stage.
 #include "app/command_registry.hpp"
+#include "app/field_flags.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/run.hpp"
@@ -34,6 +35,7 @@ void add_run(CLI::App& app) {
                       (assets ? (*assets / "configs" / "quick.toml").string() : "the shipped quick.toml, not found") + ")")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  pdw::app::flag_sets_field(*cmd, "--out", "mp4");  // gait.mp4 in it
   add_setting_flag(*cmd, "--steps", o->steps, steps_setting("Steps of the long simulation of the best walker"));
   add_setting_flag(*cmd, "--analyse-steps", o->analyse_steps, steps_setting("Steps the analyser simulates"));
   add_setting_flag(*cmd, "--video-seconds", o->video_seconds, pdw::app::seconds_setting("Simulated time shown in gait.mp4"));

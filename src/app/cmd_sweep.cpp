@@ -3,6 +3,7 @@
 //   pdw sweep --model simplest --slopes A:B:STEP [--out DIR]
 //   pdw sweep WALKER.json --slopes A:B:STEP [--model kneed|ode] [--out DIR]   (the file's own model)
 #include "app/command_registry.hpp"
+#include "app/field_flags.hpp"
 #include "app/flags.hpp"
 #include "app/terminal.hpp"
 #include "commands/sweep.hpp"
@@ -53,6 +54,7 @@ void add_sweep(CLI::App& app) {
                    integer_setting(0, 10000000, "steps", "Brute force: steps dropped at each slope (default 250; ode 60, kneed 200)"));
   add_setting_flag(*cmd, "--steps", o->overrides.kept,
                    integer_setting(1, 10000000, "steps", "Brute force: sections kept at each slope, >= 9 (default 48; ode 24)"));
+  pdw::app::flag_sets_field(*cmd, "--steps", "kept");
   add_setting_flag(*cmd, "--max-period", o->settings.max_period, integer_setting(1, 64, "steps", "Follow period-doubled branches up to this period"));
   add_setting_flag(*cmd, "--tolerance", o->overrides.periodicity_tolerance,
                    number_setting(1e-15, 1, "section units", "Brute force: periodicity tolerance (default 1e-8; ode 1e-4)"));

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/command_registry.hpp"
+#include "app/field_flags.hpp"
 #include "commands/failure.hpp"
 #include "core/version.hpp"
 #include "core/printable_text.hpp"
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
   app.footer(pdw::io::assets_note());
   app.set_version_flag("--version", std::string("pdw ") + pdw::version + "\n" + pdw::io::assets_note());
   for (const auto& command : pdw::app::registered_commands()) command.add(app);
+  // Messages name a request's fields; pdw names them by the flags of the command that ran.
+  const auto message = [&app](const std::exception& e) {
+    const auto ran = app.get_subcommands();
+    return pdw::escape_controls(pdw::app::flag_message(e, ran.empty() ? nullptr : ran.front()), "\n");
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,10 +44,10 @@ int main(int argc, char** argv) {
     std::cerr << "pdw: " << pdw::escape_controls(e.what(), "\n") << "\n";
     return e.code;
   } catch (const pdw::commands::Failure& e) {  // a bad request exits 2, work that did not succeed 1
-    std::cerr << "pdw: " << pdw::escape_controls(e.what(), "\n") << "\n";
+    std::cerr << "pdw: " << message(e) << "\n";
     return e.kind == pdw::commands::Failure::Kind::bad_request ? 2 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "pdw: error: " << pdw::escape_controls(e.what(), "\n") << "\n";
+    std::cerr << "pdw: error: " << message(e) << "\n";
     return 2;
   }
   return 0;

@@ -12,12 +12,12 @@ namespace {
 
 std::unique_ptr<models::Model> model_of(const AnalyseRequest& r, const Note& note) {
   if (!r.walker.file.empty()) {
-    if (r.model == "simplest") bad_request("pdw analyse: --model simplest takes no WALKER.json (give --model ode or kneed with one)");
+    if (r.model == "simplest") bad_request("pdw analyse: " + field("model") + " simplest takes no WALKER.json (give " + field("model") + " ode or kneed with one)");
     return open_model(r.walker, {.model = r.model, .sim = r.sim, .full_state = r.full_state}, note);
   }
-  if (r.model != "simplest") bad_request("pdw analyse: give a WALKER.json or --model simplest (got --model '" + r.model + "')");
+  if (r.model != "simplest") bad_request("pdw analyse: give a WALKER.json or " + field("model") + " simplest (got " + field("model") + " '" + r.model + "')");
   if (!(r.slope > 0.0 && r.slope < 0.1))
-    bad_request("--slope = " + evolve::setting_text(r.slope) + ": expected 0 < G < 0.1 (rad)");
+    bad_request(field("slope") + " = " + evolve::setting_text(r.slope) + ": expected 0 < G < 0.1 (rad)");
   return models::simplest::simplest_model(r.slope, r.gait, r.perturbation);
 }
 

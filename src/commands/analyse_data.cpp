@@ -131,9 +131,9 @@ json data_gait_json(const analysis::DataAnalysis& d, const json& source, const a
 }
 
 AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
-  if (r.data.empty() == r.trajectory.empty()) bad_request("pdw analyse: give one of --data FILE or --trajectory FILE");
-  if (!r.event.empty() && r.trajectory.empty()) bad_request("pdw analyse: --event needs --trajectory FILE");
-  if (!r.embed.empty() && r.trajectory.empty()) bad_request("pdw analyse: --embed needs --trajectory FILE");
+  if (r.data.empty() == r.trajectory.empty()) bad_request("pdw analyse: give one of " + field("data") + " FILE or " + field("trajectory") + " FILE");
+  if (!r.event.empty() && r.trajectory.empty()) bad_request("pdw analyse: " + field("event") + " needs " + field("trajectory") + " FILE");
+  if (!r.embed.empty() && r.trajectory.empty()) bad_request("pdw analyse: " + field("embed") + " needs " + field("trajectory") + " FILE");
   analysis::DataAnalysisSettings settings;
   settings.tolerance = r.tolerance;
   settings.fit.bootstrap_samples = r.bootstrap_samples;
@@ -170,7 +170,7 @@ AnalyseDataResult analyse_data(const AnalyseDataRequest& r) {
     result.gait = data_gait_json(*result.sections, source, result.lyapunov ? &*result.lyapunov : nullptr);
   } else {
     result.gait = {{"source", source}, {"largest_lyapunov_exponent", lyapunov_json(*result.lyapunov)}};
-    result.verdict.reasons.push_back("no sections: a trajectory without --event gets the Lyapunov exponent alone");
+    result.verdict.reasons.push_back("no sections: a trajectory without a section event gets the Lyapunov exponent alone");
   }
   if (!r.out.empty()) {
     namespace file = io::schema::file;

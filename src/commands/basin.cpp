@@ -9,11 +9,11 @@
 namespace pdw::commands {
 namespace {
 
-std::vector<double> grid(const std::string& flag, const std::string& text) {
+std::vector<double> grid(const std::string& name, const std::string& text) {
   try {
     return io::parse_slope_range(text, 10000, {"value", "values"}).slopes;
   } catch (const io::SlopeRangeError& e) {
-    bad_request("pdw basin: " + flag + " " + e.what());
+    bad_request("pdw basin: " + field(name) + " " + e.what());
   }
 }
 
@@ -30,8 +30,8 @@ BasinResult basin(const BasinRequest& r, const Note& note) {
   evolve::BasinSettings& s = result.settings = r.settings;
   s.model = model->name() == "ode_walker" ? evolve::BasinModel::ode : evolve::BasinModel::exact;
   result.model = s.model == evolve::BasinModel::ode ? "ode" : "kneed";
-  s.thetas = grid("--theta", r.theta);
-  s.pushes = grid("--push", r.push);
+  s.thetas = grid("theta", r.theta);
+  s.pushes = grid("push", r.push);
   try {
     result.basin = evolve::measure_basin(*walker, s);
   } catch (const std::runtime_error& e) {

@@ -10,7 +10,7 @@ CrosscheckResult crosscheck(const CrosscheckRequest& r, const Note& note) {
   try {
     evolve::validate(r.settings);
   } catch (const std::invalid_argument& e) {
-    bad_request(std::string("--dts: ") + e.what());  // pdw says "pdw: " before it
+    bad_request(field("dts") + ": " + e.what());  // pdw says "pdw: " before it
   }
   std::vector<io::WalkerFile> files;
   for (const auto& path : r.walkers) {

@@ -54,7 +54,7 @@ EvolveResult evolve(const EvolveRequest& r, const EvolveProgress& progress) {
       try {
         c.start_from.push_back({file, io::load_walker_file(file).walker});
       } catch (const io::NotAGeneWalker& e) {
-        bad_request("pdw evolve: --start-from " + path.string() + ": " + io::not_evolvable(e));
+        bad_request("pdw evolve: " + field("start_from") + " " + path.string() + ": " + io::not_evolvable(e));
       }
     }
   }

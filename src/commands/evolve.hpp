@@ -14,7 +14,8 @@
 
 namespace pdw::commands {
 
-// A config key set from the command line, as typed: {"ga.population", "--population", "40"}.
+// A config key set by a front end, as typed, with the name its messages give the key: pdw's
+// --population 40 is key ga.population, flag --population, text 40.
 struct FieldText {
   std::string key, flag, text;
 };

@@ -10,7 +10,7 @@ plot::PlotResult plot_outputs(const PlotRequest& r) {
     options.figure.formats = plot::parse_formats(r.formats);
     options.figure.size = plot::parse_size(r.size);
   } catch (const plot::OptionError& e) {
-    bad_request(e.what());
+    bad_request(message_of(e));
   }
   options.runner.gnuplot = r.gnuplot;
   try {

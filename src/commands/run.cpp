@@ -36,7 +36,7 @@ struct Job {
 Job prepare(const RunRequest& r) {
   Job job{r, run_config_file(r.config), {}, {}};
   const auto size = parse_pixel_size(r.size);
-  if (!size) bad_request("--size = " + r.size + ": expected WIDTHxHEIGHT, e.g. 960x540");
+  if (!size) bad_request(field("size") + " = " + r.size + ": expected WIDTHxHEIGHT, e.g. 960x540");
   job.video.render.width = size->width;
   job.video.render.height = size->height;
   job.video.seconds = r.video_seconds;
@@ -48,10 +48,10 @@ Job prepare(const RunRequest& r) {
   try {
     render::check_video_job(job.video);
   } catch (const render::VideoJobError& e) {
-    bad_request("--size " + r.size + ": " + e.what());
+    bad_request(field("size") + " " + r.size + ": " + message_of(e));
   }
 #else
-  bad_request("this pdw was built without video (libav*); run with --no-video");
+  bad_request("this pdw was built without video (libav*); run with " + field("no_video"));
 #endif
   return job;
 }
@@ -102,7 +102,7 @@ void video(const Job& job, const io::RunResults& results, const std::string& wal
 std::string run_config_file(const std::string& config) {
   if (!config.empty()) return config;
   const auto assets = io::assets_dir();
-  if (!assets) bad_request("no --config given, and the shipped configs/quick.toml is not found (" + io::assets_note() + ")");
+  if (!assets) bad_request("no " + field("config") + " given, and the shipped configs/quick.toml is not found (" + io::assets_note() + ")");
   return (*assets / "configs" / "quick.toml").string();
 }
 

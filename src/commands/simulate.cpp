@@ -16,7 +16,7 @@ SimulateResult simulate(const SimulateRequest& r) {
 
 SimulateResult simulate(const models::Model& model, const SimulateRequest& r, const std::string& walker_file) {
   if (r.sim.max_steps == 0 && r.seconds == 0.0)
-    bad_request("pdw simulate: give --steps or --seconds a positive value, or the run never ends");
+    bad_request("pdw simulate: give " + field("steps") + " or " + field("seconds") + " a positive value, or the run never ends");
   // A user asking for N steps gets N steps: the time limit applies only when asked for (or when
   // nothing else would end the walk).  The stall and fall guards still end a walk that stops.
   const models::SimulationLimits limits{.max_steps = r.sim.max_steps,

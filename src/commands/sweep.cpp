@@ -16,7 +16,7 @@
 namespace pdw::commands {
 namespace {
 
-[[noreturn]] void bad(const std::string& what) { bad_request("pdw sweep: " + what); }
+[[noreturn]] void bad(const Message& what) { bad_request("pdw sweep: " + what); }
 
 // As messages always gave slopes: 6 significant digits.
 std::string str(double v) { return significant_text(v, 6); }
@@ -30,13 +30,13 @@ struct Model {
 double choose_start(const SweepRequest& r, const std::vector<double>& slopes, double own) {
   const double s = r.start_slope.value_or(own < slopes.front() || own > slopes.back() ? slopes.front() : own);
   if (s < slopes.front() || s > slopes.back())
-    bad("--start-slope " + str(s) + " lies outside --slopes [" + str(slopes.front()) + ", " + str(slopes.back()) + "]");
+    bad(field("start_slope") + " " + str(s) + " lies outside " + field("slopes") + " [" + str(slopes.front()) + ", " + str(slopes.back()) + "]");
   return s;
 }
 
 Model simplest_model(const SweepRequest& r, const std::vector<double>& slopes) {
   for (double g : slopes)
-    if (!(g > 0.0 && g < 0.1)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
+    if (!(g > 0.0 && g < 0.1)) bad(field("slopes") + " '" + r.slopes + "': slope " + str(g) + " out of range for the simplest model, expected 0 < slope < 0.1");
   const double own = std::clamp(evolve::simplest_own_slope, slopes.front(), slopes.back());
   const auto model = models::simplest::simplest_model(evolve::simplest_own_slope);
   const double start = choose_start(r, slopes, own);
@@ -47,9 +47,9 @@ Model simplest_model(const SweepRequest& r, const std::vector<double>& slopes) {
 Model walker_model(const SweepRequest& r, const std::vector<double>& slopes) {
   const auto model = models::open_walker_file(r.walker.file, {.model = r.model, .allow_out_of_range = r.walker.allow_out_of_range, .sim = r.sim});
   for (double g : slopes)
-    if (!model->takes_slope(g)) bad("--slopes '" + r.slopes + "': slope " + str(g) + " out of range, expected " + model->slope_range());
+    if (!model->takes_slope(g)) bad(field("slopes") + " '" + r.slopes + "': slope " + str(g) + " out of range, expected " + model->slope_range());
   if (r.overrides.fd_step && model->has_exact_jacobian())
-    bad(std::string("--fd-step: the ") + (model->name() == "mechanism" ? "exact model" : model->name()) +
+    bad(field("fd_step") + ": the " + (model->name() == "mechanism" ? "exact model" : model->name()) +
         "'s Jacobian is exact, no finite differences to set");
   const double start = choose_start(r, slopes, model->slope());
   Model m{model->sweep_model(start, slopes.front(), r.walk_steps), model->sweep_source(start, r.walk_steps)};
@@ -60,12 +60,12 @@ Model walker_model(const SweepRequest& r, const std::vector<double>& slopes) {
 
 Model model_of(const SweepRequest& r, const std::vector<double>& slopes) {
   if (!r.walker.file.empty()) {
-    if (r.model == "simplest") bad("give a WALKER.json or --model simplest, not both");
+    if (r.model == "simplest") bad("give a WALKER.json or " + field("model") + " simplest, not both");
     return walker_model(r, slopes);
   }
   if (r.model == "simplest") return simplest_model(r, slopes);
-  if (!r.model.empty()) bad("--model " + r.model + " sweeps a walker: give its WALKER.json");
-  bad("give a WALKER.json or --model simplest (got --model '" + r.model + "')");
+  if (!r.model.empty()) bad(field("model") + " " + r.model + " sweeps a walker: give its WALKER.json");
+  bad("give a WALKER.json or " + field("model") + " simplest (got " + field("model") + " '" + r.model + "')");
 }
 
 }  // namespace
@@ -75,13 +75,13 @@ SweepOutcome sweep(const SweepRequest& r, const Note& note) {
   try {
     range = io::parse_slope_range(r.slopes);
   } catch (const io::SlopeRangeError& e) {
-    bad(std::string("--slopes ") + e.what());
+    bad(field("slopes") + " " + e.what());
   }
   // Period k shows in max(tail_steps, 2k) k-step comparisons: fewer kept steps than period 1 needs
   // would call every gait "not settled".
   const int fewest = analysis::tail_comparisons(1, analysis::AnalysisSettings{}) + 1;
   if (r.overrides.kept && *r.overrides.kept < fewest)
-    bad("--steps " + std::to_string(*r.overrides.kept) + ": too few to tell a period, expected >= " + std::to_string(fewest) +
+    bad(field("kept") + " " + std::to_string(*r.overrides.kept) + ": too few to tell a period, expected >= " + std::to_string(fewest) +
         " (period k needs max(" + std::to_string(fewest - 1) + ", 2k) + k)");
   SweepOutcome o;
   o.settings = r.settings;

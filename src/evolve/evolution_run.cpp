@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/field_error.hpp"
 #include "evolve/final_step.hpp"
 #include "evolve/resume_check.hpp"
 #include "evolve/seeding.hpp"
@@ -21,7 +22,7 @@ void check_resume(const ExperimentConfig& config, RunStore& store) {
   if (changed.empty()) return;
   std::string list;
   for (const auto& c : changed) list += "\n  " + c;
-  throw std::runtime_error("--resume: the run was made with other settings (" + store.config_name() + "):" + list +
+  throw FieldRefused(field("resume") + ": the run was made with other settings (" + store.config_name() + "):" + list +
                            "\nresume it with its own settings, or start a new run in another folder");
 }
 

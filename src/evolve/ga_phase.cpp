@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/field_error.hpp"
 #include "evolve/walker_metrics.hpp"
 #include "evolve/walker_problem.hpp"
 #include "ga/algorithm.hpp"
@@ -34,7 +35,7 @@ ga::GaState run_phase(const ga::Problem& problem, const ga::GaSettings& settings
   if (resumed) {
     state = std::move(*resumed);
     if (state.seed != seed)
-      throw std::runtime_error("--resume: checkpoint '" + store.checkpoint_name(phase) + "' was made with seed " +
+      throw FieldRefused(field("resume") + ": checkpoint '" + store.checkpoint_name(phase) + "' was made with seed " +
                                std::to_string(state.seed) + ", the config says " + std::to_string(seed));
     store.save_generation(phase, state, std::nullopt);
   } else {

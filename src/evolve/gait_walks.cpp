@@ -6,7 +6,7 @@ namespace pdw::evolve {
 
 const char* to_string(CoordinatesBecause because) {
   switch (because) {
-    case CoordinatesBecause::asked: return "asked for (--full-state)";
+    case CoordinatesBecause::asked: return "asked for (full_state)";
     case CoordinatesBecause::knee_released: return "the heel strikes release the stance knee, which the section assumes resting";
     case CoordinatesBecause::knee_rests: break;
   }

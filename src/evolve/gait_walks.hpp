@@ -38,7 +38,7 @@ struct WalkerGaitWalk : GaitWalk {
   WalkerCoordinates coordinates = WalkerCoordinates::section;
   CoordinatesBecause because = CoordinatesBecause::knee_rests;
 };
-// Why the walk has its coordinates, for gait.json: "asked for (--full-state)", "the heel strikes
+// Why the walk has its coordinates, for gait.json: "asked for (full_state)", "the heel strikes
 // release the stance knee, ...", "the stance knee rests on its stop after every heel strike".
 const char* to_string(CoordinatesBecause because);
 WalkerGaitWalk ode_gait_walk(const Walker& walker, const SimSettings& sim, int steps, bool full_state);

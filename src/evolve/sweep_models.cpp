@@ -46,7 +46,7 @@ SweepModel ode_sweep_model(const Walker& walker, const SimSettings& sim, double 
   m.coordinates = walker_section_coordinates();
   m.warnings.push_back(
       "the ODE walker's stride map is not smooth at the scale finite differences probe (docs/analysis.md): its "
-      "multipliers, and so the stability and the bifurcation slopes here, change with --dt and --fd-step; treat "
+      "multipliers, and so the stability and the bifurcation slopes here, change with the time step dt and the finite-difference step fd_step; treat "
       "them as rough until they agree across settings");
   m.defaults = {.newton_tolerance = 1e-4, .fd_step = 1e-3, .slope_difference_step = 1e-3, .periodicity_tolerance = 1e-4,
                 .transient = 60, .kept = 24, .constraint_multiplier_tolerance = 1e-3, .slope_tolerance = 1e-7};

@@ -74,7 +74,7 @@ WalkerFile parse_walker(const std::string& text, const std::string& source, bool
       fail(source, "'theta_max' is " + shown(doc["theta_max"]) + ", expected a number in [0.3, 1.5]");
   }
   for (const auto& v : gene_range_violations(out.walker, out.theta_max)) {
-    if (!allow_out_of_range) fail(source, v.message() + " (pass --allow-out-of-range to explore outside the paper's ranges)");
+    if (!allow_out_of_range) fail(source, v.message() + " (pass " + field("allow_out_of_range") + " to explore outside the paper's ranges)");
     out.warnings.push_back(v.message());
   }
   if (doc.contains("provenance")) out.provenance = doc["provenance"];

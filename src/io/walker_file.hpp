@@ -16,12 +16,15 @@
 #include <string>
 #include <vector>
 
+#include "core/field_error.hpp"
 #include "model/walker.hpp"
 
 namespace pdw::io {
 
-struct WalkerFileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// What is wrong with a walker file; a message that names a field of the request that opened it
+// (allow_out_of_range, model) keeps it (core/field_error.hpp).
+struct WalkerFileError : std::runtime_error, NamesFields {
+  explicit WalkerFileError(const Message& what) : std::runtime_error(what.text()), NamesFields(what) {}
 };
 // The file is a walker of another model (models/registry.hpp): its 'model' names one, or it
 // describes a mechanism.  What reads only gene walkers (evolve's start, crosscheck) says so.

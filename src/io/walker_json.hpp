@@ -18,7 +18,7 @@ inline std::string shown(const nlohmann::json& v) {
   return text;
 }
 
-[[noreturn]] inline void fail(const std::string& source, const std::string& what) {
+[[noreturn]] inline void fail(const std::string& source, const Message& what) {
   throw WalkerFileError("walker file '" + source + "': " + what);
 }
 

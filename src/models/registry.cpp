@@ -25,7 +25,7 @@ struct Entry {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> list{
       {{"ode_walker", "the paper's 11-gene walker in ODE (a gene walker file; the default for one)"}, ode_walker::open},
-      {{"mechanism", "the exact planar model: a 'mechanism' file (compass gait, kneed, round feet) or a gene walker (--model kneed)"},
+      {{"mechanism", "the exact planar model: a 'mechanism' file (compass gait, kneed, round feet) or a gene walker (model kneed)"},
        mechanism::open},
       {{"simplest", "the simplest walking model of Garcia et al. (1998)"},
        [](const json& d, const std::string& s, const OpenOptions&) { return simplest::open(d, s); }},
@@ -89,8 +89,8 @@ std::unique_ptr<Model> parse_walker_model(const std::string& text, const std::st
   const bool genes = doc.contains("genes") && (model == "ode_walker" || model == "mechanism");
   if (genes) model = !o.model.empty() ? gene_model(o.model) : doc.contains("model") ? model : gene_model(o.gene_walker);
   else if (!o.model.empty() && gene_model(o.model) != model)
-    wj::fail(source, "is a " + model + " walker, which has one model: --model " + o.model +
-                         " picks the ODE walker or the exact model of a gene walker only (drop --model)");
+    wj::fail(source, "is a " + model + " walker, which has one model: " + field("model") + " " + o.model +
+                         " picks the ODE walker or the exact model of a gene walker only (drop " + field("model") + ")");
   doc.erase("model");  // the models' own readers know their keys, not the registry's
   return find(model)->open(doc, source, o);
 }

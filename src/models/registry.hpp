@@ -29,7 +29,7 @@ struct ModelInfo {
   std::string what;                  // one line, for --help and docs
 };
 const std::vector<ModelInfo>& registered_models();
-// "rimless_wheel (…), mechanism (…), …": what a command's --help says it takes.
+// The models, as rimless_wheel (…), mechanism (…), …: what a command tells it takes (pdw: in --help).
 std::string models_help();
 
 // Throws io::WalkerFileError naming the file, the key, the value and what was expected.

@@ -188,7 +188,7 @@ TEST(DataTable, BadTablesGetClearErrors) {
   EXPECT_EQ(message(table({1, 1, 2, 0.5, 2, 3})),
             "walk.csv: line 3: time 0.5 is before the previous row's 1 (times must increase strictly)");
   EXPECT_EQ(message(table({0, 1, 2, 1, 1, 3})),
-            "walk.csv: column 'x' is 1 in every row: a constant coordinate carries no dynamics (leave it out, e.g. with --columns)");
+            "walk.csv: column 'x' is 1 in every row: a constant coordinate carries no dynamics (leave it out, e.g. with columns)");
   EXPECT_NO_THROW(series_from_table(table({0, 1, 2, 1, 1, 3}), {"y"}));
   EXPECT_THROW(series_from_table(table({0, 1, 2, 1, 1, 3}), {"z"}), std::invalid_argument);
 }

@@ -73,13 +73,13 @@ TEST(TrajectorySections, BadEventsSayWhatIsExpected) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("x"), "--event 'x': too few words" + expected);
-  EXPECT_EQ(message("x crosses"), "--event 'x crosses': no VALUE after 'crosses'" + expected);
-  EXPECT_EQ(message("x crosses nan"), "--event 'x crosses nan': 'nan' is not a finite number" + expected);
-  EXPECT_EQ(message("x crosses 1e"), "--event 'x crosses 1e': '1e' is not a finite number" + expected);
-  EXPECT_EQ(message("x passes 1"), "--event 'x passes 1': 'passes' is neither 'crosses' nor 'switches'" + expected);
-  EXPECT_EQ(message("x crosses 1 sideways"), "--event 'x crosses 1 sideways': 'sideways' is neither 'up' nor 'down'" + expected);
-  EXPECT_EQ(message("x switches up now"), "--event 'x switches up now': unexpected 'now'" + expected);
+  EXPECT_EQ(message("x"), "event 'x': too few words" + expected);
+  EXPECT_EQ(message("x crosses"), "event 'x crosses': no VALUE after 'crosses'" + expected);
+  EXPECT_EQ(message("x crosses nan"), "event 'x crosses nan': 'nan' is not a finite number" + expected);
+  EXPECT_EQ(message("x crosses 1e"), "event 'x crosses 1e': '1e' is not a finite number" + expected);
+  EXPECT_EQ(message("x passes 1"), "event 'x passes 1': 'passes' is neither 'crosses' nor 'switches'" + expected);
+  EXPECT_EQ(message("x crosses 1 sideways"), "event 'x crosses 1 sideways': 'sideways' is neither 'up' nor 'down'" + expected);
+  EXPECT_EQ(message("x switches up now"), "event 'x switches up now': unexpected 'now'" + expected);
   const auto e = parse_section_event("  hip_angle   crosses -0.25 down ");
   EXPECT_EQ(e.text(), "hip_angle crosses -0.25 down");
   EXPECT_THROW(sections_from_trajectory(circle(0.01, 100), parse_section_event("z crosses 0")), std::invalid_argument);

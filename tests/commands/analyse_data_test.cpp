@@ -66,11 +66,11 @@ TEST(AnalyseData, FewerSectionsThanTheFitNeedsSaysHowMany) {
 }
 
 TEST(AnalyseData, RequestsNamingNoOrTwoFilesAreRefused) {
-  EXPECT_TRUE(pdw_test::IsBadRequest([] { analyse_data({}); }, "give one of --data FILE or --trajectory FILE"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([] { analyse_data({}); }, "give one of data FILE or trajectory FILE"));
   AnalyseDataRequest r;
   r.data = "a.csv";
   r.event = "x crosses 0";
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { analyse_data(r); }, "--event needs --trajectory FILE"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { analyse_data(r); }, "event needs trajectory FILE"));
 }
 
 TEST(AnalyseData, BadFilesPassTheirErrorsThrough) {

@@ -112,13 +112,13 @@ TEST(AnalyseCommand, EachFileIsAnalysedByItsOwnModelWithoutAFlag) {
 TEST(AnalyseCommand, RefusesARequestThatNamesNoOneWalk) {
   AnalyseRequest r = simplest(0.009);
   r.walker.file = pdw_test::walkers + "slope0.05-push.json";
-  EXPECT_TRUE(IsBadRequest([&] { analyse(r); }, "--model simplest takes no WALKER.json"));
+  EXPECT_TRUE(IsBadRequest([&] { analyse(r); }, "model simplest takes no WALKER.json"));
   // A named request, not AnalyseRequest{} in the lambda: g++ 12 -O3 warns that temporary's string
   // "may be used uninitialized" (a false -Wmaybe-uninitialized, which CI's -Werror would fail on).
   const AnalyseRequest nothing;
-  EXPECT_TRUE(IsBadRequest([&] { analyse(nothing); }, "give a WALKER.json or --model simplest (got --model '')"));
-  EXPECT_TRUE(IsBadRequest([] { analyse(simplest(0.0)); }, "--slope = 0.0: expected 0 < G < 0.1 (rad)"));
-  EXPECT_TRUE(IsBadRequest([] { analyse(simplest(0.1)); }, "--slope = 0.1: expected 0 < G < 0.1"));
+  EXPECT_TRUE(IsBadRequest([&] { analyse(nothing); }, "give a WALKER.json or model simplest (got model '')"));
+  EXPECT_TRUE(IsBadRequest([] { analyse(simplest(0.0)); }, "slope = 0.0: expected 0 < G < 0.1 (rad)"));
+  EXPECT_TRUE(IsBadRequest([] { analyse(simplest(0.1)); }, "slope = 0.1: expected 0 < G < 0.1"));
   AnalyseRequest missing;
   missing.walker.file = "/nonexistent/walker.json";
   EXPECT_THROW(analyse(missing), pdw::io::WalkerFileError);  // the reader's error, unchanged

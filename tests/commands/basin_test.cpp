@@ -59,10 +59,10 @@ TEST(BasinCommand, NoOrbitInTheWalkersOwnWalkIsUnsuccessful) {
 TEST(BasinCommand, AGridThatDoesNotParseIsRefusedNamingItsFlag) {
   BasinRequest r = small_grid();
   r.theta = "1:0:1";
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "pdw basin: --theta '1:0:1'"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "pdw basin: theta '1:0:1'"));
   r = small_grid();
   r.push = "0.1:0.2";
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "pdw basin: --push '0.1:0.2'"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "pdw basin: push '0.1:0.2'"));
 }
 
 }  // namespace

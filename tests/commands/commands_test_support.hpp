@@ -31,4 +31,17 @@ inline ::testing::AssertionResult IsBadRequest(const std::function<void()>& call
   return FailsWith(call, pdw::commands::Failure::Kind::bad_request, message);
 }
 
+// A bad request whose message contains `message` and is about the request's field `field` (the
+// first its message names, core/field_error.hpp): what a front end names by its flag or keyword.
+inline ::testing::AssertionResult IsBadRequestAbout(const std::function<void()>& call, const std::string& field,
+                                                    const std::string& message) {
+  if (auto r = IsBadRequest(call, message); !r) return r;
+  try {
+    call();
+  } catch (const pdw::commands::Failure& e) {
+    if (e.field() != field) return ::testing::AssertionFailure() << "about field '" << e.field() << "', not '" << field << "'";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace pdw_test

@@ -129,7 +129,7 @@ TEST(EvolveCommand, AStartWalkerOfAnotherModelIsRefusedSayingWhatCanBeEvolved) {
   r.out = dir / "run";
   r.start_from = {pdw_test::walkers + "rimless-wheel.json"};
   EXPECT_TRUE(pdw_test::IsBadRequest(
-      [&] { evolve(r); }, "pdw evolve: --start-from " + pdw_test::walkers + "rimless-wheel.json: walker file '" +
+      [&] { evolve(r); }, "pdw evolve: start_from " + pdw_test::walkers + "rimless-wheel.json: walker file '" +
                               pdw_test::walkers + "rimless-wheel.json': is a rimless_wheel walker ('model' is \"rimless_wheel\"), "
                               "not a gene walker ('genes': the ODE walker's 11 genes): only a gene walker (model \"ode_walker\", "
                               "the paper's 11 genes) can be evolved, not a rimless_wheel walker"));

@@ -52,15 +52,15 @@ TEST(RenderCommand, SizeCameraAndSettingsAreCheckedBeforeTheWalkerIsRead) {
   RenderRequest r = clip("/nonexistent-folder/gait.mp4");
   r.walker.file = "/nonexistent/walker.json";
   r.size = "10x";
-  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "--size 10x: expected WIDTHxHEIGHT, e.g. 1280x720"));
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "size 10x: expected WIDTHxHEIGHT, e.g. 1280x720"));
   r.size = "160x120";
   r.camera = "side";
-  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "--camera side: expected follow or fixed"));
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "camera side: expected follow or fixed"));
   r.camera = "fixed";
   r.size = "0x0";
   EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "render setting width = 0"));
   r.size = "160x120";
-  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "/nonexistent-folder"));  // the output, before the walker
+  EXPECT_TRUE(pdw_test::IsBadRequestAbout([&] { render_walker(r); }, "mp4", "/nonexistent-folder"));  // the output, before the walker
   const pdw_test::TestFolder dir("pdw-commands-render-bad");
   r.job.mp4 = (dir / "gait.mp4").string();
   EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "/nonexistent/walker.json"));  // then the walker file

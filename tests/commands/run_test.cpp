@@ -58,7 +58,7 @@ TEST(RunCommand, ABadSizeIsRefusedBeforeTheFirstStage) {
   int stages = 0;
   pdw::commands::RunProgress progress;
   progress.stage = [&](int, const std::string&) { ++stages; };
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { pdw::commands::run(r, progress); }, "--size = 320: expected WIDTHxHEIGHT, e.g. 960x540"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { pdw::commands::run(r, progress); }, "size = 320: expected WIDTHxHEIGHT, e.g. 960x540"));
   EXPECT_EQ(stages, 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "evolution.csv"));
 }

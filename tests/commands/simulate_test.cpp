@@ -68,7 +68,7 @@ TEST(SimulateCommand, AFolderGetsTheSummaryReturnedAndTheTrajectory) {
 TEST(SimulateCommand, AWalkThatNeverEndsIsRefused) {
   SimulateRequest r = shipped(0);
   r.seconds = 0.0;
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { simulate(r); }, "give --steps or --seconds a positive value"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { simulate(r); }, "give steps or seconds a positive value"));
 }
 
 }  // namespace
@@ -84,7 +84,7 @@ TEST(SimulateCommand, AMechanismFileIsWalkedByItsOwnModelWithoutAFlag) {
   r.model = "ode";
   EXPECT_THROW(
       try { simulate(r); } catch (const pdw::io::WalkerFileError& e) {
-        EXPECT_NE(std::string(e.what()).find("is a mechanism walker, which has one model: --model ode"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("is a mechanism walker, which has one model: model ode"), std::string::npos) << e.what();
         throw;
       },
       pdw::io::WalkerFileError);

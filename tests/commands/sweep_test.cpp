@@ -15,6 +15,7 @@ namespace {
 using pdw::commands::SweepRequest;
 using pdw::commands::sweep;
 using pdw_test::IsBadRequest;
+using pdw_test::IsBadRequestAbout;
 
 SweepRequest simplest(const std::string& slopes) {
   SweepRequest r;
@@ -90,26 +91,26 @@ TEST(SweepCommand, AGeneWalkerStartsAtItsOwnSlopeInTheExactModel) {
 }
 
 TEST(SweepCommand, RefusesSlopesStartsAndModelsNamingTheInput) {
-  EXPECT_TRUE(IsBadRequest([] { sweep(simplest("0.01:0.02")); }, "--slopes '0.01:0.02': a range needs three fields A:B:STEP"));
+  EXPECT_TRUE(IsBadRequest([] { sweep(simplest("0.01:0.02")); }, "slopes '0.01:0.02': a range needs three fields A:B:STEP"));
   EXPECT_TRUE(IsBadRequest([] { sweep(simplest("0.02:0.01:0.001")); }, "the end B = 0.01 is below the start A = 0.02"));
   EXPECT_TRUE(IsBadRequest([] { sweep(simplest("0:0.01:0.001")); },
                            "slope 0 out of range for the simplest model, expected 0 < slope < 0.1"));
   SweepRequest few = simplest("0.01:0.02:0.001");
   few.overrides.kept = 4;
-  EXPECT_TRUE(IsBadRequest([&] { sweep(few); }, "--steps 4: too few to tell a period, expected >= 9"));
+  EXPECT_TRUE(IsBadRequestAbout([&] { sweep(few); }, "kept", "kept 4: too few to tell a period, expected >= 9"));
   SweepRequest start = simplest("0.01:0.02:0.001");
   start.start_slope = 0.03;
-  EXPECT_TRUE(IsBadRequest([&] { sweep(start); }, "--start-slope 0.03 lies outside --slopes [0.01, 0.02]"));
+  EXPECT_TRUE(IsBadRequestAbout([&] { sweep(start); }, "start_slope", "start_slope 0.03 lies outside slopes [0.01, 0.02]"));
   SweepRequest kneed;
   kneed.model = "kneed";
   kneed.slopes = "0.05";
-  EXPECT_TRUE(IsBadRequest([&] { sweep(kneed); }, "--model kneed sweeps a walker: give its WALKER.json"));
+  EXPECT_TRUE(IsBadRequest([&] { sweep(kneed); }, "model kneed sweeps a walker: give its WALKER.json"));
   kneed.walker.file = pdw_test::walkers + "compass-gait.json";
   kneed.overrides.fd_step = 1e-4;
-  EXPECT_TRUE(IsBadRequest([&] { sweep(kneed); }, "--fd-step: the exact model's Jacobian is exact"));
+  EXPECT_TRUE(IsBadRequestAbout([&] { sweep(kneed); }, "fd_step", "fd_step: the exact model's Jacobian is exact"));
   SweepRequest both = simplest("0.05");
   both.walker.file = pdw_test::walkers + "compass-gait.json";
-  EXPECT_TRUE(IsBadRequest([&] { sweep(both); }, "give a WALKER.json or --model simplest, not both"));
+  EXPECT_TRUE(IsBadRequest([&] { sweep(both); }, "give a WALKER.json or model simplest, not both"));
   SweepRequest steep;
   steep.walker.file = pdw_test::walkers + "slope0.05-push.json";
   steep.slopes = "2";

@@ -1,1 +1,1 @@
-pdw_add_test(pdw_core_tests SOURCES thread_pool_test.cpp number_text_test.cpp planar_shapes_test.cpp printable_text_test.cpp LIBS pdw_core)
+pdw_add_test(pdw_core_tests SOURCES thread_pool_test.cpp number_text_test.cpp field_error_test.cpp planar_shapes_test.cpp printable_text_test.cpp LIBS pdw_core)

@@ -80,13 +80,13 @@ std::string resume_refusal(ExperimentConfig config, const std::function<void(Exp
 TEST(EvolutionRun, ResumeRefusesOtherSettingsNamingEach) {
   const auto config = pdw_test::tiny_config();
   EXPECT_EQ(resume_refusal(config, [](ExperimentConfig& c) { c.seed = 4; }),
-            "--resume: the run was made with other settings (memory:config):\n  ga.seed = 3 in the run, 4 now\n"
+            "resume: the run was made with other settings (memory:config):\n  ga.seed = 3 in the run, 4 now\n"
             "resume it with its own settings, or start a new run in another folder");
   EXPECT_EQ(resume_refusal(config, [](ExperimentConfig& c) {
               c.ga.population = 6;
               c.robustness.required_steps = 5;
             }),
-            "--resume: the run was made with other settings (memory:config):\n  ga.population = 4 in the run, 6 now\n"
+            "resume: the run was made with other settings (memory:config):\n  ga.population = 4 in the run, 6 now\n"
             "  robustness.required_steps = 2 in the run, 5 now\nresume it with its own settings, or start a new run in another folder");
   EXPECT_NE(resume_refusal(config, [](ExperimentConfig& c) { c.problem.stages[0].max_time = 20; })
                 .find("stage[0].max_time = 10.0 in the run, 20.0 now"),
@@ -115,7 +115,7 @@ TEST(EvolutionRun, ResumeRefusesACheckpointOfAnotherSeed) {
     run_evolution(config, store, resuming());
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "--resume: checkpoint 'memory:/checkpoint' was made with seed 3, the config says 4");
+    EXPECT_EQ(std::string(e.what()), "resume: checkpoint 'memory:/checkpoint' was made with seed 3, the config says 4");
   }
 }
 

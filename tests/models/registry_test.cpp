@@ -77,7 +77,7 @@ void expect_error(const std::string& text, const OpenOptions& o, const std::stri
 TEST(Registry, AFileOfOneModelRefusesAnotherAndAFileOfNoneSaysWhatWasExpected) {
   const std::string compass = text_of(walkers + "compass-gait.json");
   EXPECT_EQ(parse_walker_model(compass, "c.json", {.model = "kneed"})->name(), "mechanism");  // its own: accepted
-  expect_error(compass, {.model = "ode"}, "'w.json': is a mechanism walker, which has one model: --model ode");
+  expect_error(compass, {.model = "ode"}, "'w.json': is a mechanism walker, which has one model: model ode");
   expect_error(text_of(walkers + "rimless-wheel.json"), {.model = "kneed"}, "is a rimless_wheel walker, which has one model");
   expect_error(R"({"slope": 0.1})", {}, "names no model: expected a 'model' key (one of \"ode_walker\", \"mechanism\", \"simplest\", \"rimless_wheel\")");
   expect_error(R"({"model": 3})", {}, "'model' is 3, expected one of");

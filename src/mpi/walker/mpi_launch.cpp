@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "core/field_error.hpp"
 #include "mpi/launched.hpp"
 #if PDW_HAS_MPI
 #include "evolve/walker_problem.hpp"
@@ -38,7 +39,7 @@ extern "C" void note_termination(int signal) {
 void note_checkpoint_on_termination(const std::filesystem::path& out, int ranks) {
   const std::string note = "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); " + out.string() +
                            " holds the checkpoint of the last completed generation: continue with the same command "
-                           "and --resume, on any number of ranks (" + std::to_string(ranks) + " now)\n";
+                           "and resume, on any number of ranks (" + std::to_string(ranks) + " now)\n";
   termination_note_length = std::min(note.size(), sizeof termination_note);
   std::memcpy(termination_note, note.data(), termination_note_length);
   std::signal(SIGTERM, note_termination);
@@ -83,9 +84,9 @@ evolve::EvaluatorFactory mpi_evaluators(std::size_t population, const std::files
   if (!session || session->size() < 2) return {};
   const auto ranks = static_cast<std::size_t>(session->size());
   if (ranks > population)
-    throw std::runtime_error("mpirun -n " + std::to_string(ranks) + ": more MPI ranks than the " + std::to_string(population) +
+    throw FieldRefused("mpirun -n " + std::to_string(ranks) + ": more MPI ranks than the " + std::to_string(population) +
                              " individuals of a generation, so some ranks would never evaluate; run at most " +
-                             std::to_string(population) + " ranks (or raise ga.population / --population)");
+                             std::to_string(population) + " ranks (or raise " + field("ga.population") + ")");
   MpiEvaluator::Options options;
   if (const char* master = std::getenv("PDW_MPI_MASTER")) {
     const std::string m = master;
