@@ -8,6 +8,8 @@
 #include <limits>
 #include <numeric>
 
+#include "core/number_text.hpp"
+
 namespace pdw::analysis {
 namespace {
 
@@ -230,7 +232,7 @@ LyapunovEstimate largest_lyapunov_exponent(const std::vector<std::vector<double>
     return e;
   }
   if (!(dt > 0)) {
-    e.failure = "sample interval " + std::to_string(dt) + ", expected > 0";
+    e.failure = "sample interval " + significant_text(dt, 6) + ", expected > 0";
     return e;
   }
   const std::size_t n = columns.front().size();

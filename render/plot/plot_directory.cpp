@@ -1,9 +1,9 @@
 #include "render/plot/plot_directory.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "core/number_text.hpp"
 #include "render/plot/figure_plan.hpp"
 #include "io/output_schema.hpp"
 
@@ -86,9 +86,7 @@ std::string PlotResult::listing() const {
   for (const auto& d : drawn) {
     s << "  " << d.name;
     for (const auto& image : d.images) s << "  " << image.filename().string();
-    char ms[32];
-    std::snprintf(ms, sizeof ms, "%.0f ms", d.seconds * 1e3);
-    s << "  " << d.script.filename().string() << "  (" << ms << ")\n";
+    s << "  " << d.script.filename().string() << "  (" << significant_text(d.seconds, 3) << " s)\n";
   }
   for (const auto& why : skipped) s << "skipped: " << why << "\n";
   return s.str();

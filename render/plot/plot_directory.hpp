@@ -32,7 +32,7 @@ struct PlotResult {
   std::vector<std::string> failures;  // figures that failed, and why (the others are still drawn)
   // Every file written: per figure its .dat, .gp and images, in drawing order.
   std::vector<std::filesystem::path> written_files() const;
-  // For the terminal: a line per figure drawn ("  NAME  NAME.png  NAME.svg  NAME.gp  (12 ms)"),
+  // For the terminal: a line per figure drawn ("  NAME  NAME.png  NAME.svg  NAME.gp  (0.012 s)"),
   // then one per figure skipped ("skipped: WHY").
   std::string listing() const;
 };

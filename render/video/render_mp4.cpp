@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/number_text.hpp"
 #include "render/video/clip_frame.hpp"
 #include "render/video/frame_queue.hpp"
 #include "render/video/frame_renderer.hpp"
@@ -18,8 +19,8 @@ void validate_clip(const SceneClip& clip, const RenderSettings& settings) {
   validate(settings);
   if (clip.frames.empty()) throw std::invalid_argument("render: the clip has no frames");
   if (std::abs(clip.fps - settings.fps) > 1e-9 * settings.fps)
-    throw std::invalid_argument("render: the clip was sampled at " + std::to_string(clip.fps) +
-                                " frames per time unit but the video is set to fps " + std::to_string(settings.fps));
+    throw std::invalid_argument("render: the clip was sampled at " + message_text(clip.fps) +
+                                " frames per time unit but the video is set to fps " + message_text(settings.fps));
 }
 
 void preflight_mp4(const std::filesystem::path& path, const RenderSettings& settings) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/number_text.hpp"
 #include "kneed/impact.hpp"
 
 // Boost.Odeint's Fehlberg stepper copies scratch buffers before they are written (harmless).
@@ -133,7 +134,7 @@ class StrideRunner {
     if (auto stop = begin(start)) return *stop;
     while (true) {
       if (t_ > settings_.max_stride_time)
-        return finish(StrideEnd::timed_out, "no heel strike within " + std::to_string(settings_.max_stride_time) +
+        return finish(StrideEnd::timed_out, "no heel strike within " + significant_text(settings_.max_stride_time, 6) +
                                                 " time units" + at(start_time_ + t_));
       Trial trial;
       if (auto stop = flow_step(trial)) return *stop;
@@ -323,7 +324,7 @@ class StrideRunner {
         return finish(StrideEnd::lift_off, "the stance foot's normal force reached zero" + at(event_time));
       case hip_height:
         event(EventKind::fall, 0, hip_y(), 0.0);
-        return finish(StrideEnd::fell, "the hip fell below " + std::to_string(settings_.fall_fraction) +
+        return finish(StrideEnd::fell, "the hip fell below " + significant_text(settings_.fall_fraction, 6) +
                                            " of the standing hip height" + at(event_time));
     }
     return std::nullopt;
@@ -335,9 +336,9 @@ class StrideRunner {
     const Support<double> s = support_dynamics(model_, SupportState<double>{v.q, v.rate}, held_, foot_);
     if (s.swing_ahead < settings_.min_step_fraction * model_.mechanism.leg_length()) {
       event(EventKind::scuff, 1, swing_contact_y(), 0.0);
-      return finish(StrideEnd::scuff, "the swing foot touched the ground " + std::to_string(s.swing_ahead) +
+      return finish(StrideEnd::scuff, "the swing foot touched the ground " + significant_text(s.swing_ahead, 6) +
                                           " ahead of the stance foot (a heel strike needs " +
-                                          std::to_string(settings_.min_step_fraction) + " leg lengths)" + at(event_time));
+                                          significant_text(settings_.min_step_fraction, 6) + " leg lengths)" + at(event_time));
     }
     return heel_strike();
   }
@@ -781,7 +782,7 @@ PhaseStart phase_start(const Model& model, const HybridState<double>& x) {
     if (!d.ok) return failed(StrideEnd::blew_up, "singular equations of motion");
     if (!consistent(c, d, held, down)) continue;
     if (!(d.normal_force > 0.0))
-      return failed(StrideEnd::lift_off, "the stance foot's normal force is not compressive (" + std::to_string(d.normal_force) + ")");
+      return failed(StrideEnd::lift_off, "the stance foot's normal force is not compressive (" + significant_text(d.normal_force, 6) + ")");
     PhaseStart out;
     out.ok = true;
     out.held = held;

@@ -18,7 +18,7 @@ std::string integrator_settings(double absolute_tolerance, double relative_toler
 }
 
 SceneClip Model::scene_clip(const Trajectory& t, double fps) const {
-  if (!(fps > 0)) throw std::invalid_argument("scene_clip: fps is " + std::to_string(fps) + ", expected > 0");
+  if (!(fps > 0)) throw std::invalid_argument("scene_clip: fps is " + message_text(fps) + ", expected > 0");
   if (t.frames.empty()) throw std::invalid_argument("scene_clip: the trajectory has no frames (simulate it with frame_interval = 1 / fps)");
   if (t.frames.size() > 1 && std::abs((t.frames[1].time - t.frames[0].time) * fps - 1.0) > 1e-9)
     throw std::invalid_argument("scene_clip: the trajectory's frames are not 1 / fps apart");

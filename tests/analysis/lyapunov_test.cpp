@@ -135,5 +135,12 @@ TEST(Lyapunov, LinearRegionOfABentLineIsItsRise) {
   EXPECT_GE(r.last - r.first, 40);
 }
 
+// A bad sample interval is shown with its digits (a tiny negative one once read "-0.000000").
+TEST(Lyapunov, ATinyBadSampleIntervalIsShownWithItsDigits) {
+  const auto e = largest_lyapunov_exponent(henon(100), -1e-9);
+  EXPECT_FALSE(e.ok);
+  EXPECT_EQ(e.failure, "sample interval -1e-09, expected > 0");
+}
+
 }  // namespace
 }  // namespace pdw::analysis

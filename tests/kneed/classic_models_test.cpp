@@ -162,5 +162,18 @@ TEST(SimplestWalkerLimit, FixedPointApproachesGarciasAsTheLegMassVanishes) {
   EXPECT_LT(errors[2], 1e-4);
 }
 
+// A stride's failure prints its numbers with significant digits: a time limit of 1e-7 once read
+// "no heel strike within 0.000000 time units".
+TEST(CompassGait, AFailuresTinyNumbersKeepTheirDigits) {
+  Settings s;
+  s.ignore_mid_stance_scuff = true;
+  s.max_stride_time = 1e-7;
+  Eigen::VectorXd x(6);
+  x << 0.27, -0.27, 0.0, -1.2, -0.4, 0.0;
+  const auto o = kneed_stride_map(compass_gait(), s)(x);
+  ASSERT_FALSE(o.ok);
+  EXPECT_NE(o.failure.find("no heel strike within 1e-07 time units"), std::string::npos) << o.failure;
+}
+
 }  // namespace
 }  // namespace pdw::kneed

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/walker_file.hpp"
+#include "models/simplest/simplest_model.hpp"
 
 namespace {
 
@@ -98,6 +99,16 @@ TEST(Registry, TheSimplestWalkerOpensFromAFile) {
     EXPECT_NEAR(t.rows[n].back() - t.rows[n + 1].back(), w.series.energy_lost[n], 1e-10) << n;
   expect_error(R"({"model": "simplest", "slope": 0.2})", {}, "'slope' is 0.2, expected 0 < slope < 0.1");
   expect_error(R"({"model": "simplest", "slope": 0.009, "gait": "medium"})", {}, "'gait' is \"medium\"");
+}
+
+// A tiny slope is shown with its digits (1e-9 once read "0.000000", which is in no range).
+TEST(Registry, TheSimplestModelShowsATinySlopeWithItsDigits) {
+  try {
+    simplest::simplest_model(-1e-9);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "slope is -1e-09, expected 0 < slope < 0.1 (rad)");
+  }
 }
 
 }  // namespace

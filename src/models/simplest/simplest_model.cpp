@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/number_text.hpp"
 #include "analysis/simplest_walker.hpp"
 #include "evolve/gait_walks.hpp"
 #include "io/gait_files.hpp"
@@ -115,7 +116,7 @@ Trajectory SimplestModel::simulate(const SimulationLimits& limits) const {
 }  // namespace
 
 std::unique_ptr<Model> simplest_model(double slope, const std::string& gait, double perturbation, std::string source) {
-  if (!(slope > 0.0 && slope < 0.1)) throw std::invalid_argument("slope is " + std::to_string(slope) + ", expected 0 < slope < 0.1 (rad)");
+  if (!(slope > 0.0 && slope < 0.1)) throw std::invalid_argument("slope is " + message_text(slope) + ", expected 0 < slope < 0.1 (rad)");
   if (gait != "long" && gait != "short") throw std::invalid_argument("gait is '" + gait + "', expected \"long\" or \"short\"");
   return std::make_unique<SimplestModel>(slope, gait, perturbation, std::move(source));
 }

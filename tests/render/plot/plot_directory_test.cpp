@@ -160,5 +160,12 @@ TEST(PlotDirectory, NothingFoundIsAClearError) {
   EXPECT_FALSE(fs::exists(dir.path() / "figures"));
 }
 
+// A figure drawn in 0.4 ms is listed with its time, not "(0 ms)".
+TEST(PlotDirectory, TheListingShowsATinyDrawingTimeWithItsDigits) {
+  PlotResult r;
+  r.drawn.push_back({"fig", "dir/fig.gp", "dir/fig.dat", {"dir/fig.png"}, 0.0004, ""});
+  EXPECT_EQ(r.listing(), "  fig  fig.png  fig.gp  (0.0004 s)\n");
+}
+
 }  // namespace
 }  // namespace pdw::plot
