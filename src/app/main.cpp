@@ -32,10 +32,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("pdw ") + pdw::version + "\n" + pdw::io::assets_note());
   for (const auto& command : pdw::app::registered_commands()) command.add(app);
   // Messages name a request's fields; pdw names them by the flags of the command that ran.
-  const auto message = [&app](const std::exception& e) {
-    const auto ran = app.get_subcommands();
-    return pdw::escape_controls(pdw::app::flag_message(e, ran.empty() ? nullptr : ran.front()), "\n");
+  const auto ran = [&app]() -> const CLI::App* {
+    const auto commands = app.get_subcommands();
+    return commands.empty() ? nullptr : commands.front();
   };
+  mpi->name_fields([ran](const std::string& field) { return pdw::app::flag_of(ran(), field); });
+  const auto message = [ran](const std::exception& e) { return pdw::escape_controls(pdw::app::flag_message(e, ran()), "\n"); };
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -36,10 +36,13 @@ extern "C" void note_termination(int signal) {
   std::raise(signal);
 }
 
+Message::NameOf note_names = [](const std::string& field) { return field; };
+
 void note_checkpoint_on_termination(const std::filesystem::path& out, int ranks) {
-  const std::string note = "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); " + out.string() +
-                           " holds the checkpoint of the last completed generation: continue with the same command "
-                           "and resume, on any number of ranks (" + std::to_string(ranks) + " now)\n";
+  const Message message = "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); " + out.string() +
+                          " holds the checkpoint of the last completed generation: continue with the same command "
+                          "and " + field("resume") + ", on any number of ranks (" + std::to_string(ranks) + " now)\n";
+  const std::string note = message.text(note_names);
   termination_note_length = std::min(note.size(), sizeof termination_note);
   std::memcpy(termination_note, note.data(), termination_note_length);
   std::signal(SIGTERM, note_termination);
@@ -72,6 +75,8 @@ MpiLaunch::~MpiLaunch() {
 }
 
 bool MpiLaunch::serves() const { return impl_ && impl_->session.rank() != master_rank; }
+
+void MpiLaunch::name_fields(Message::NameOf name_of) { note_names = std::move(name_of); }
 
 int MpiLaunch::serve() {
   serve_evaluations(impl_->session, [](std::string_view bytes) -> std::unique_ptr<ga::Problem> {
@@ -110,6 +115,7 @@ MpiLaunch::MpiLaunch(int&, char**&) {
 MpiLaunch::~MpiLaunch() = default;
 bool MpiLaunch::serves() const { return false; }
 int MpiLaunch::serve() { return 0; }
+void MpiLaunch::name_fields(Message::NameOf) {}
 evolve::EvaluatorFactory mpi_evaluators(std::size_t, const std::filesystem::path&) { return {}; }
 
 #endif

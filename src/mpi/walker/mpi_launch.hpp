@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 
+#include "core/field_error.hpp"
 #include "evolve/ga_phase.hpp"
 
 namespace pdw::mpi {
@@ -22,6 +23,8 @@ class MpiLaunch {
 
   bool serves() const;  // a rank other than 0: serve() instead of running the command
   int serve();          // returns the process's exit code
+  // How the front end names a field (pdw: the flag) in the note mpi_evaluators composes.
+  void name_fields(Message::NameOf name_of);
 
  private:
   struct Impl;

@@ -63,7 +63,7 @@ done
 kill -9 "$rank1"
 if wait "$launcher"; then fail "the run went on after rank 1 was killed"; fi
 grep -q "rank 1 .*exited on signal 9" "$work/killed.txt" || { cat "$work/killed.txt" >&2; fail "mpirun did not name the killed rank"; }
-grep -q "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); $work/killed holds the checkpoint" "$work/killed.txt" ||
+grep -q "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); $work/killed holds the checkpoint of the last completed generation: continue with the same command and --resume," "$work/killed.txt" ||
   { cat "$work/killed.txt" >&2; fail "pdw did not name the checkpoint"; }
 at=$(($(wc -l < "$work/killed/evolution.csv") - 2))
 ((at < 40)) || fail "the killed run finished all 40 generations"
