@@ -70,6 +70,16 @@ def test_render_writes_frames_and_reports_progress(tmp_path):
 
 
 @pytest.mark.skipif(not pdw.has_render, reason="this pdw is built without video")
+def test_render_errors_name_the_keywords_of_the_request_fields(tmp_path):
+    # The library names the field (frames_dir, mp4); the module names its keyword (frames=, mp4=).
+    (tmp_path / "file").write_text("not a folder")
+    with pytest.raises(ValueError, match=r"^frames: folder .*file/f does not exist$"):
+        pdw.render(pdw.load_walker(GENE), frames=str(tmp_path / "file" / "f"), seconds=0.1, size="64x48")
+    with pytest.raises(ValueError, match=r"^nothing to write: give mp4 FILE.mp4, frames DIR and/or filmstrip FILE.png$"):
+        pdw.render(pdw.load_walker(GENE))
+
+
+@pytest.mark.skipif(not pdw.has_render, reason="this pdw is built without video")
 def test_a_progress_callback_that_raises_stops_the_render(tmp_path):
     def stop(what, done, total):
         if done >= 2:
