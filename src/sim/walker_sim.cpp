@@ -122,9 +122,10 @@ struct WalkerSim::Impl {
   int box_contacts = 0, located_impacts = 0;
   unsigned judged = 0;
 
-  // What the step loop asks of the bodies after every integration, asked once.
+  // What the step loop asks of the bodies after every integration, asked once (a knee's flexion
+  // rate, needed only at a stop, is asked of the bodies where it is needed: flexion_rate()).
   struct Probe {
-    std::array<double, 2> depth{}, flexion{}, flexion_rate{};
+    std::array<double, 2> depth{}, flexion{};
   } probe;
   struct Armed {
     std::array<bool, 2> foot{false, false};
@@ -234,7 +235,19 @@ struct WalkerSim::Impl {
     for (int i = 0; i < 2; ++i) {
       probe.depth[i] = bodies.foot_depth(i);
       probe.flexion[i] = bodies.knee_flexion(i);
-      probe.flexion_rate[i] = bodies.knee_flexion_rate(i);
+    }
+  }
+  // Of the state the probe was measured on: every measure() follows the change of state it probes.
+  double flexion_rate(int i) const { return bodies.knee_flexion_rate(i); }
+
+  // The part of the probe the next step reads before its first integration measures it all again
+  // (armed(): the airborne feet's depths, the free bent knees' flexions), the rest left as it was.
+  // One knee flexion (ODE's hinge angle) costs ~320 instructions, a tenth of what the loop adds to
+  // ODE's step: measuring all after canonicalising was 2 % of a step (docs/results/benchmarks.md).
+  void measure_guards() {
+    for (int i = 0; i < 2; ++i) {
+      if (!state.foot_down[i]) probe.depth[i] = bodies.foot_depth(i);
+      if (state.knee_bent[i] && !state.knee_locked[i]) probe.flexion[i] = bodies.knee_flexion(i);
     }
   }
 
@@ -312,7 +325,7 @@ struct WalkerSim::Impl {
   double hold_rate() const { return hold_rate_per_dt * settings.dt; }
   bool knee_opens(int i) const {
     if (probe.flexion[i] > knee_clearance) return true;
-    return settings.persistent_contacts && !state.knee_locked[i] && probe.flexion_rate[i] > hold_rate();
+    return settings.persistent_contacts && !state.knee_locked[i] && flexion_rate(i) > hold_rate();
   }
 
   bool lifting(int leg) const { return bodies.foot_normal_velocity(leg) > lift_off_speed; }
@@ -348,7 +361,7 @@ struct WalkerSim::Impl {
     if (!state.knee_bent[i] && knee_opens(i)) {
       state.knee_bent[i] = true;
     } else if (state.knee_bent[i] && !unlocated.knee[i] &&
-               (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && probe.flexion_rate[i] <= release_speed))) {
+               (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && flexion_rate(i) <= release_speed))) {
       state.knee_bent[i] = false;
       // A knee strike has no contact point: the event carries the hip position.
       record(GaitEventKind::knee_strike, i, bodies.hip());
@@ -522,9 +535,11 @@ struct WalkerSim::Impl {
     sync_knee_stops(StepKind::impact);
     integrate(h, /*impact=*/true);
     std::array<bool, 2> hold{};
-    for (int i = 0; i < 2; ++i)
-      hold[i] = in_problem[i] && settings.persistent_contacts && probe.flexion_rate[i] > release_speed &&
-                probe.flexion_rate[i] <= hold_rate();
+    for (int i = 0; i < 2; ++i) {
+      if (!in_problem[i] || !settings.persistent_contacts) continue;
+      const double rate = flexion_rate(i);
+      hold[i] = rate > release_speed && rate <= hold_rate();
+    }
     if (hold[0] || hold[1]) {
       bodies.set_state(before);
       sync_knee_stops(StepKind::impact, hold);
@@ -627,7 +642,7 @@ struct WalkerSim::Impl {
     if (struck_heel && settings.impact_steps && settings.persistent_contacts) place_on_full_state(full_state());
     struck_heel = false;
     bodies.canonicalise_quaternions();
-    measure();  // of the canonical state, as a restored run would measure it
+    measure_guards();  // of the canonical state, as a restored run would measure it
     judge();
   }
 
