@@ -10,6 +10,12 @@
 // A larger population is modelled by drawing each batch's jobs from its measured ones (with
 // replacement, batch size × N / N0, kept in start order), 10 draws per point.  Efficiency =
 // evaluation seconds / (P × wall).
+//
+// The order table compares, at the measured population, the batches' efficiency in the measured
+// start order (the cost hints) with the order of the measured times themselves (a perfect
+// prediction) and with the bound no order passes: a batch lasts at least its longest job and at
+// least its work / P.  Where the bound is below 100 % one evaluation outlasts the rest of its batch
+// on the other ranks: only splitting it or overlapping generations lifts it (docs/mpi.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +88,34 @@ double makespan(const std::vector<double>& jobs, std::size_t ranks, const Model&
   return end;
 }
 
+struct OrderPoint {
+  double hinted = 0.0, perfect = 0.0, bound = 0.0;  // efficiencies of the batches alone
+  int bound_by_longest = 0;                          // batches whose longest job exceeds work / P
+};
+
+// The batches on `ranks` ranks without per-job costs: in the measured order, longest measured
+// first, and the bound max(longest, work / ranks).
+OrderPoint order_point(const Measured& m, std::size_t ranks) {
+  OrderPoint o;
+  double work = 0.0, hinted = 0.0, perfect = 0.0, bound = 0.0;
+  for (const auto& batch : m.batches) {
+    double w = 0.0, longest = 0.0;
+    for (double t : batch) w += t, longest = std::max(longest, t);
+    std::vector<double> sorted = batch;
+    std::sort(sorted.begin(), sorted.end(), std::greater<>());
+    work += w;
+    hinted += makespan(batch, ranks, {});
+    perfect += makespan(sorted, ranks, {});
+    bound += std::max(longest, w / double(ranks));
+    if (longest > w / double(ranks)) ++o.bound_by_longest;
+  }
+  const double r = double(ranks);
+  o.hinted = work / (r * hinted);
+  o.perfect = work / (r * perfect);
+  o.bound = work / (r * bound);
+  return o;
+}
+
 struct Point {
   double efficiency = 0.0;       // with the serial part
   double eval_efficiency = 0.0;  // batches alone
@@ -138,6 +172,14 @@ int main(int argc, char** argv) {
                 all.back(), m.serial, 100.0 * m.serial / (m.serial + sum));
     std::printf("model: %.1f us per job on its rank, %.1f us of rank 0 per job handed out\n", 1e6 * model.latency,
                 1e6 * model.master);
+    std::printf("\nthe order, batches alone (no per-job costs): efficiency in the hinted order, in the order of the measured\n"
+                "times (a perfect prediction), and the bound max(longest job, work / ranks) no order passes\n");
+    std::printf("%6s %8s %10s %10s %10s %s\n", "ranks", "pop", "hinted", "perfect", "bound", "  batches bound by one job");
+    for (std::size_t ranks : {2, 4, 8}) {
+      const OrderPoint o = order_point(m, ranks);
+      std::printf("%6zu %8.0f %9.1f%% %9.1f%% %9.1f%%   %d of %zu\n", ranks, m.population, 100 * o.hinted, 100 * o.perfect,
+                  100 * o.bound, o.bound_by_longest, m.batches.size());
+    }
     std::printf("\n%6s %8s %11s %11s %9s\n", "ranks", "pop", "efficiency", "batches", "speedup");
     for (std::size_t ranks : {1, 2, 4, 8}) {
       const Point p = evaluate(m, ranks, m.population, model);
