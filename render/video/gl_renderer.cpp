@@ -183,19 +183,6 @@ class GlRenderer final : public FrameRenderer {
         (1.0 * picture_up(slope) + 0.55 * Eigen::Vector3d::UnitX() - 0.35 * picture_right(slope)).normalized();
     const Eigen::Vector3f lf = light.cast<float>(), eye = cam.eye.cast<float>();
     const double d = (cam.eye - cam.target).norm();
-    glUseProgram(ground_.id);
-    const Eigen::Matrix4f view = view_matrix(cam).cast<float>();
-    glUniformMatrix4fv(ground_.view_proj, 1, GL_FALSE, view_proj.data());
-    glUniformMatrix4fv(ground_.view, 1, GL_FALSE, view.data());
-    glUniform1f(ground_.stripe, float(0.25 * cam.scale));
-    glUniform1f(ground_.fog_start, float(2.0 * d));
-    glUniform1f(ground_.fog_length, float(10.0 * d));
-    glUniform1f(ground_.lit, float(0.45 + 0.55 * std::max(light.z(), 0.0)));
-    draw_ground(cam, d);
-    if (settings_.shadow) {
-      glUniform1f(ground_.lit, 0.45f);
-      draw_shadows(snap, light, cam.scale);
-    }
     glUseProgram(body_.id);
     glUniformMatrix4fv(body_.view_proj, 1, GL_FALSE, view_proj.data());
     glUniform3fv(body_.light, 1, lf.data());
@@ -213,6 +200,22 @@ class GlRenderer final : public FrameRenderer {
       glDisable(GL_POLYGON_OFFSET_FILL);
     }
     glDisable(GL_CULL_FACE);
+
+    // The ground after the walker: the depth test then rejects the ground under it before its
+    // shader runs (llvmpipe tests depth early), and the ground is most of what a frame costs.
+    glUseProgram(ground_.id);
+    const Eigen::Matrix4f view = view_matrix(cam).cast<float>();
+    glUniformMatrix4fv(ground_.view_proj, 1, GL_FALSE, view_proj.data());
+    glUniformMatrix4fv(ground_.view, 1, GL_FALSE, view.data());
+    glUniform1f(ground_.stripe, float(0.25 * cam.scale));
+    glUniform1f(ground_.fog_start, float(2.0 * d));
+    glUniform1f(ground_.fog_length, float(10.0 * d));
+    glUniform1f(ground_.lit, float(0.45 + 0.55 * std::max(light.z(), 0.0)));
+    draw_ground(cam, d);
+    if (settings_.shadow) {
+      glUniform1f(ground_.lit, 0.45f);
+      draw_shadows(snap, light, cam.scale);
+    }
 
     if (fbo_) {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);

@@ -2,7 +2,10 @@
 // alternative measured in the same run: piping the same RGBA frames into the `ffmpeg` command
 // with the same encoder settings (what MuJoCo's and PyBullet's recorders do).
 //
-//   pdw_bench_render [frames=300] [preset=veryfast] [reps=3]
+//   pdw_bench_render [frames=300] [preset=veryfast] [reps=3] [profile|profile-render]
+//
+// With `profile`, only the in-process end to end case at 1280x720, once, its CPU time printed (with
+// `profile-render` only its rendering): the run to put under `perf record` or callgrind.
 //
 // Each in-process case and its ffmpeg-CLI counterpart run alternately `reps` times; the table shows
 // medians, and the ratios of wall time and of CPU time (this process + the ffmpeg child) to the CLI.
@@ -162,6 +165,25 @@ int main(int argc, char** argv) {
   const int reps = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
   const fs::path dir = fs::temp_directory_path() / ("pdw_bench_render_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  const std::string profile = argc > 4 ? argv[4] : "";
+  if (profile == "profile" || profile == "profile-render") {
+    RenderSettings s;
+    s.preset = preset;
+    const pdw::SceneClip clip = testing::fake_clip(frames, s.fps, 0.2);
+    if (profile == "profile") {
+      const Measure m = measure([&] { render_mp4(clip, s, {}, dir / "profile.mp4"); });
+      row("end to end, render_mp4 (2 threads)", s.width, s.height, frames, m);
+    } else {
+      auto r = make_frame_renderer(s.width, s.height, s);
+      Image frame(s.width, s.height);
+      const Measure m = measure([&] {
+        for (int i = 0; i < frames; ++i) draw_clip_frame(*r, clip, std::size_t(i), s, frame.rgba.data());
+      });
+      row("render only (per-pixel, 1 thread)", s.width, s.height, frames, m);
+    }
+    fs::remove_all(dir);
+    return 0;
+  }
   std::printf("pdw_bench_render: %d frames x %d alternating repetitions (medians), preset %s, crf 23, synthetic walker, %ld cores, LP_NUM_THREADS=%s\n",
               frames, reps, preset.c_str(), sysconf(_SC_NPROCESSORS_ONLN),
               std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "unset");
