@@ -13,3 +13,4 @@ pdw_add_test(analysis_data_analysis_test SOURCES data_analysis_test.cpp LIBS pdw
 pdw_add_test(analysis_trajectory_sections_test SOURCES trajectory_sections_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_sweep_grid_test SOURCES sweep_grid_test.cpp LIBS pdw_analysis)
 pdw_add_test(analysis_jacobian_check_test SOURCES jacobian_check_test.cpp LIBS pdw_analysis)
+pdw_add_test(analysis_measures_test SOURCES measures_test.cpp LIBS pdw_analysis)
