@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/gait_sensitivity.hpp"
 #include "analysis/gait_series.hpp"
 #include "analysis/settings.hpp"
 #include "analysis/stride_map.hpp"
@@ -125,6 +126,10 @@ class Model {
   // The gene walker the model was opened from (its θ gene and push are what `pdw basin` varies),
   // or none.
   virtual std::optional<Walker> genes() const { return std::nullopt; }
+  // The exact step-down of `height` (the next foot lands that much lower, the ground stays there)
+  // as the steps it changes (analysis/gait_sensitivity.hpp), for a model whose section can take
+  // it; none otherwise (`pdw measure` then takes one step on a steeper slope instead).
+  virtual std::optional<analysis::Disturbance> step_down(double /*height*/) const { return std::nullopt; }
 
   // The trajectory's frames as the renderer's clip at `fps`: the trajectory must have been
   // simulated with frame_interval = 1 / fps.  Throws std::invalid_argument otherwise.

@@ -29,6 +29,10 @@ class RimlessModel final : public Model {
   std::optional<Eigen::VectorXd> start() const override { return Eigen::VectorXd::Constant(1, start_); }
   analysis::StrideMap stride_map() const override { return rimless_stride_map(w_); }
   analysis::StrideMapFamily family() const override { return rimless_family(w_); }
+  std::optional<analysis::Disturbance> step_down(double height) const override {
+    step_down_strike_angle(w_, height);  // throws for a height no spoke reaches
+    return [w = w_, height](const Eigen::VectorXd& x) { return rimless_step_down(w, height, x); };
+  }
   Trajectory simulate(const SimulationLimits& limits) const override;
   std::unique_ptr<Model> tightened(const Tightening& t) const override {
     auto tight = std::make_unique<RimlessModel>(*this);

@@ -48,7 +48,9 @@ struct Stance {
   std::string failure;
 };
 
-Stance stance(const RimlessWheel& w, State x0, double t0, Sampler* sampler) {
+// `strike`: the stance angle at which the next spoke strikes (alpha on the slope itself).
+Stance stance(const RimlessWheel& w, State x0, double t0, Sampler* sampler, double strike) {
+  const auto guard = [strike](const RimlessWheel&, const State& x) { return x.theta - strike; };
   const auto system = [&w](const Array& a, Array& dadt, double) { dadt = array_of(flow(w, state_of(a))); };
   using Stepper = odeint::runge_kutta_fehlberg78<Array>;
   using Checker = odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>;
@@ -145,7 +147,7 @@ analysis::StrideOutcome rimless_stride(const RimlessWheel& w, const Eigen::Vecto
     return analysis::StrideOutcome::fell("section state has dimension " + std::to_string(section.size()) + ", expected 1 (omega)");
   if (!(section(0) > 0.0))
     return analysis::StrideOutcome::fell("omega is " + number(section(0)) + " rad/s, expected > 0 (rolling down the slope)");
-  const Stance s = stance(w, {-w.half_angle(), section(0), 0.0, 1.0}, 0.0, nullptr);
+  const Stance s = stance(w, {-w.half_angle(), section(0), 0.0, 1.0}, 0.0, nullptr, w.half_angle());
   if (!s.ok) return analysis::StrideOutcome::fell(s.failure);
   const State after = reset(w, s.at_impact);
   analysis::StrideOutcome o;
@@ -157,6 +159,43 @@ analysis::StrideOutcome rimless_stride(const RimlessWheel& w, const Eigen::Vecto
   const double l = w.spoke_length;
   o.energy_lost = 0.5 * w.hub_mass * l * l * (s.at_impact.omega * s.at_impact.omega - after.omega * after.omega);
   return o;
+}
+
+double step_down_strike_angle(const RimlessWheel& w, double height) {
+  const double alpha = w.half_angle(), s = height * std::cos(w.slope) / (2.0 * w.spoke_length * std::sin(alpha));
+  if (!(std::abs(s) < 1.0))
+    throw std::invalid_argument("step-down: height " + number(height) + " is more than the next spoke can reach down (expected |height cos slope| < 2 l sin alpha = " +
+                                number(2.0 * w.spoke_length * std::sin(alpha) / std::cos(w.slope)) + ")");
+  return alpha + std::asin(s);
+}
+
+std::vector<analysis::StrideOutcome> rimless_step_down(const RimlessWheel& w, double height, const Eigen::VectorXd& section) {
+  const double alpha = w.half_angle(), l = w.spoke_length, strike = step_down_strike_angle(w, height);
+  std::vector<analysis::StrideOutcome> steps;
+  if (section.size() != 1 || !(section(0) > 0.0)) return {analysis::StrideOutcome::fell("section state is no rolling wheel's omega > 0")};
+  // Onto the lower ground: the strike comes later, at `strike`; the impact is the same.
+  const Stance down = stance(w, {-alpha, section(0), 0.0, 1.0}, 0.0, nullptr, strike);
+  if (!down.ok) return {analysis::StrideOutcome::fell(down.failure)};
+  const double c = std::cos(2.0 * alpha);
+  analysis::StrideOutcome first;
+  first.ok = true;
+  first.period = down.time;
+  first.step_length = 2.0 * l * std::sin(alpha) * std::cos(strike - alpha);  // along the slope
+  first.next = Eigen::VectorXd::Constant(1, c * down.at_impact.omega);
+  steps.push_back(first);
+  // Off it, on the lower ground: from strike - 2 alpha (nearer upright than -alpha) to alpha.
+  const Stance on = stance(w, {strike - 2.0 * alpha, c * down.at_impact.omega, 0.0, 1.0}, 0.0, nullptr, alpha);
+  if (!on.ok) {
+    steps.push_back(analysis::StrideOutcome::fell(on.failure));
+    return steps;
+  }
+  analysis::StrideOutcome second;
+  second.ok = true;
+  second.period = on.time;
+  second.step_length = 2.0 * l * std::sin(alpha);
+  second.next = Eigen::VectorXd::Constant(1, c * on.at_impact.omega);
+  steps.push_back(second);
+  return steps;
 }
 
 analysis::StrideMap rimless_stride_map(const RimlessWheel& w) {
@@ -186,7 +225,7 @@ WheelWalk rimless_walk(const RimlessWheel& w, double start_omega, int max_steps,
                   [&](double t, const State& s) { walk.samples.push_back({t, s.theta, s.omega, foot_y, spoke}); }};
   const double step_length = 2.0 * w.spoke_length * std::sin(w.half_angle());
   while (max_steps <= 0 || walk.steps < max_steps) {
-    const Stance s = stance(w, x, walk.time, &sampler);
+    const Stance s = stance(w, x, walk.time, &sampler, w.half_angle());
     if (max_time > 0 && s.time > max_time) {  // still rolling at the time limit
       walk.time = max_time;
       return walk;

@@ -66,6 +66,15 @@ std::vector<std::string> section_coordinates();  // "omega"
 // period, step_length = 2 l sin α, energy_lost at the impact, and d ω_next / d ω (jacobian).
 analysis::StrideOutcome rimless_stride(const RimlessWheel& w, const Eigen::VectorXd& section);
 
+// A step-down of `height` (vertical): from the section state, the foot of the next spoke lands on
+// the ground lowered by `height` and the wheel rolls on from there.  Two steps differ from the
+// gait's: the one onto the lower ground (the strike comes at theta = alpha + asin(height cos
+// gamma / (2 l sin alpha)), the impact is the same, ω+ = cos 2α ω−) and the one after it (which
+// starts from strike - 2 alpha instead of -alpha); after them the wheel is on its section again.
+// Step lengths along the slope.  Throws std::invalid_argument for a height no spoke reaches.
+double step_down_strike_angle(const RimlessWheel& w, double height);
+std::vector<analysis::StrideOutcome> rimless_step_down(const RimlessWheel& w, double height, const Eigen::VectorXd& section);
+
 analysis::StrideMap rimless_stride_map(const RimlessWheel& w);  // fills the exact Jacobian too
 analysis::StrideMapFamily rimless_family(const RimlessWheel& w);
 
