@@ -112,6 +112,12 @@ MeasureResult measure(const MeasureRequest& q, const Note& note) {
   if (!(q.second_height > 0 && q.second_height < q.height))
     bad_request("pdw measure: --second-height " + text(q.second_height) + ", expected > 0 and below --height " + text(q.height));
   const auto model = open_model(q.walker, {.model = q.model, .gene_walker = "kneed"}, note);
+  const double chain_memory = analysis::memory_per_cell(static_cast<int>(model->section_coordinates().size()), q.chain.slope_bins) *
+                              static_cast<double>(q.chain.max_cells) / 1e6;
+  if (chain_memory > q.chain.max_memory_mb)
+    bad_request("pdw measure: --mesh-cells " + std::to_string(q.chain.max_cells) + " with --slope-bins " + std::to_string(q.chain.slope_bins) +
+                " needs an estimated " + text(chain_memory) + " MB, more than the " + text(q.chain.max_memory_mb) +
+                " MB allowed (--max-memory): allow fewer cells or fewer bins");
   MeasureResult r;
   r.model = model->name();
   r.slope = model->slope();
