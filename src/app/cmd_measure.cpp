@@ -27,7 +27,7 @@ void add_measure(CLI::App& app) {
   add_setting_flag(*cmd, "--walk-steps", o->walk_steps, integer_setting(1, 100000, "steps", "Steps walked from the start to find the orbit"));
   add_setting_flag(*cmd, "--height", o->height, number_setting(1e-9, 1, "length", "Step-down height of the gait sensitivity norm"));
   add_setting_flag(*cmd, "--second-height", o->second_height,
-                   number_setting(1e-10, 1, "length", "The second, smaller step-down: the norm must agree at both (it is linearised)"));
+                   number_setting(0, 1, "length", "The second, smaller step-down (0: a quarter of --height): the norm must agree at both (it is linearised)"));
   add_setting_flag(*cmd, "--gsn-steps", o->gsn.max_steps, integer_setting(1, 1000000, "steps", "Steps followed for the response to decay"));
   add_setting_flag(*cmd, "--sigma", o->sigma, number_setting(1e-9, 1, "rad", "Standard deviation of the slope drawn each step"));
   add_setting_flag(*cmd, "--walks", o->monte_carlo.walks, integer_setting(1, 10000000, "walks", "Monte Carlo walks"));

@@ -108,7 +108,9 @@ std::string gsn_line(const analysis::GaitSensitivity& g) {
 
 }  // namespace
 
-MeasureResult measure(const MeasureRequest& q, const Note& note) {
+MeasureResult measure(const MeasureRequest& request, const Note& note) {
+  MeasureRequest q = request;
+  if (q.second_height == 0) q.second_height = q.height / 4;
   if (!(q.second_height > 0 && q.second_height < q.height))
     bad_request("pdw measure: --second-height " + text(q.second_height) + ", expected > 0 and below --height " + text(q.height));
   const auto model = open_model(q.walker, {.model = q.model, .gene_walker = "kneed"}, note);

@@ -28,7 +28,7 @@ struct MeasureRequest {
   std::string model;                   // a gene walker's: empty or "kneed" (the exact model), "ode"
   int walk_steps = 300;                // walked from the start to find the orbit
   double height = 1e-4;                // step-down [the model's length unit]
-  double second_height = 2.5e-5;      // the linearity check's
+  double second_height = 0.0;         // the linearity check's; 0: a quarter of `height`
   double agreement = 0.02;             // the two norms agree within this relative difference
   analysis::GaitSensitivitySettings gsn;
   double sigma = 0.01;                 // of the random slope [rad]

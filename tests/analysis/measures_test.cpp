@@ -165,26 +165,25 @@ TEST(FirstPassage, NoFallGivesALowerBoundAndAnInfiniteChain) {
   EXPECT_NEAR(m.lower, 2 * 1000 / 5.991464547107979, 1e-9);  // chi2_2(0.95) = -2 ln 0.05
 }
 
+// The MeshTooLarge message of a chain on the linear walker with these settings ("" if none).
+std::string refusal(const MarkovChainSettings& cs) {
+  try {
+    first_passage_chain(LinearWalker{}.family(), LinearWalker{}.fixed_point(0.1), {0.1, 0.01}, cs);
+  } catch (const MeshTooLarge& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(FirstPassage, AMeshTooLargeIsRefusedSayingSo) {
-  const LinearWalker w;
   MarkovChainSettings cs;
   cs.cell_widths = Eigen::Vector2d(1e-6, 1e-6);
   cs.max_cells = 100;
-  try {
-    first_passage_chain(w.family(), w.fixed_point(0.1), {0.1, 0.01}, cs);
-    FAIL();
-  } catch (const MeshTooLarge& e) {
-    EXPECT_NE(std::string(e.what()).find("reached 100 cells"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(cs).find("reached 100 cells"), std::string::npos) << refusal(cs);
   cs.max_cells = 100000000;
-  try {
-    first_passage_chain(w.family(), w.fixed_point(0.1), {0.1, 0.01}, cs);
-    FAIL();
-  } catch (const MeshTooLarge& e) {
-    EXPECT_NE(std::string(e.what()).find("MB allowed"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal(cs).find("MB allowed"), std::string::npos) << refusal(cs);
   cs.cell_widths = Eigen::Vector2d(0.01, 0.0);
-  EXPECT_THROW(first_passage_chain(w.family(), w.fixed_point(0.1), {0.1, 0.01}, cs), std::invalid_argument);
+  EXPECT_THROW(refusal(cs), std::invalid_argument);
 }
 
 // x' = x^2 on the line (a stride fails once |x| > 10): the fixed point 0 attracts exactly (-1, 1).

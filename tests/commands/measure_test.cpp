@@ -67,6 +67,8 @@ TEST(MeasureCommand, BadRequestsNameTheInput) {
   MeasureRequest r = rimless();
   r.second_height = r.height;
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "--second-height"));
+  r.second_height = -1e-5;
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "--second-height"));
   r = rimless();
   r.height = 0.9;  // deeper than the wheel's next spoke reaches
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "height 0.9"));

@@ -164,7 +164,7 @@ analysis::StrideOutcome rimless_stride(const RimlessWheel& w, const Eigen::Vecto
 double step_down_strike_angle(const RimlessWheel& w, double height) {
   const double alpha = w.half_angle(), s = height * std::cos(w.slope) / (2.0 * w.spoke_length * std::sin(alpha));
   if (!(std::abs(s) < 1.0))
-    throw std::invalid_argument("step-down: height " + number(height) + " is more than the next spoke can reach down (expected |height cos slope| < 2 l sin alpha = " +
+    throw std::invalid_argument("step-down: height " + number(height) + " is more than the next spoke can reach down (expected |height| < 2 l sin(alpha) / cos(slope) = " +
                                 number(2.0 * w.spoke_length * std::sin(alpha) / std::cos(w.slope)) + ")");
   return alpha + std::asin(s);
 }
