@@ -40,7 +40,7 @@ Mesh build(const StrideMapFamily& family, const Eigen::VectorXd& start, const st
     if (added) {
       if (m.states.size() >= s.max_cells)
         throw MeshTooLarge("the Markov chain's mesh reached " + std::to_string(s.max_cells) +
-                           " cells, the most allowed (--mesh-cells), and still grows: coarsen it (a lower --mesh-resolution) or "
+                           " cells, the most allowed (max_cells), and still grows: coarsen it (wider cell_widths) or "
                            "allow more cells (estimated memory " + text(memory_per_cell(static_cast<int>(start.size()), static_cast<int>(bins.size())) *
                                                                          static_cast<double>(s.max_cells) / 1e6) + " MB at the limit)");
       m.states.push_back(x);
@@ -108,7 +108,7 @@ FirstPassageChain first_passage_chain(const StrideMapFamily& family, const Eigen
   if (per_cell * static_cast<double>(s.max_cells) > s.max_memory_mb * 1e6)
     throw MeshTooLarge("a Markov chain of up to " + std::to_string(s.max_cells) + " cells with " + std::to_string(s.slope_bins) +
                        " slope bins needs an estimated " + text(per_cell * static_cast<double>(s.max_cells) / 1e6) +
-                       " MB, more than the " + text(s.max_memory_mb) + " MB allowed: allow fewer cells (--mesh-cells) or fewer bins");
+                       " MB, more than the " + text(s.max_memory_mb) + " MB allowed: allow fewer cells (max_cells) or fewer slope_bins");
 
   const Mesh m = build(family, start, bins, s);
   const auto n = static_cast<Eigen::Index>(m.states.size());

@@ -112,14 +112,15 @@ MeasureResult measure(const MeasureRequest& request, const Note& note) {
   MeasureRequest q = request;
   if (q.second_height == 0) q.second_height = q.height / 4;
   if (!(q.second_height > 0 && q.second_height < q.height))
-    bad_request("pdw measure: --second-height " + text(q.second_height) + ", expected > 0 and below --height " + text(q.height));
+    bad_request("pdw measure: " + field("second_height") + " " + text(q.second_height) + ", expected > 0 and below " + field("height") +
+                " " + text(q.height));
   const auto model = open_model(q.walker, {.model = q.model, .gene_walker = "kneed"}, note);
   const double chain_memory = analysis::memory_per_cell(static_cast<int>(model->section_coordinates().size()), q.chain.slope_bins) *
                               static_cast<double>(q.chain.max_cells) / 1e6;
   if (chain_memory > q.chain.max_memory_mb)
-    bad_request("pdw measure: --mesh-cells " + std::to_string(q.chain.max_cells) + " with --slope-bins " + std::to_string(q.chain.slope_bins) +
-                " needs an estimated " + text(chain_memory) + " MB, more than the " + text(q.chain.max_memory_mb) +
-                " MB allowed (--max-memory): allow fewer cells or fewer bins");
+    bad_request("pdw measure: " + field("mesh_cells") + " " + std::to_string(q.chain.max_cells) + " with " + field("slope_bins") + " " +
+                std::to_string(q.chain.slope_bins) + " needs an estimated " + text(chain_memory) + " MB, more than the " +
+                text(q.chain.max_memory_mb) + " MB allowed (" + field("max_memory") + "): allow fewer cells or fewer bins");
   MeasureResult r;
   r.model = model->name();
   r.slope = model->slope();
@@ -169,8 +170,9 @@ MeasureResult measure(const MeasureRequest& request, const Note& note) {
     try {
       r.chain = analysis::first_passage_chain(family, r.orbit[0], slope, chain);
       r.agreement = compare(r.chain, r.monte_carlo);
-    } catch (const analysis::MeshTooLarge& e) {
-      r.chain_failure = e.what();
+    } catch (const analysis::MeshTooLarge&) {  // its words are the library's; these are the user's
+      r.chain_failure = "the mesh reached " + std::to_string(chain.max_cells) + " cells, the most allowed, and still grows (estimated " +
+                        text(chain_memory) + " MB at that limit): a lower mesh resolution or more mesh cells would let it finish";
       r.agreement = "no chain: " + r.chain_failure;
     }
   } catch (const std::invalid_argument& e) {

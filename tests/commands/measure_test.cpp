@@ -66,9 +66,9 @@ TEST(MeasureCommand, AMechanismTakesTheSlopeStep) {
 TEST(MeasureCommand, BadRequestsNameTheInput) {
   MeasureRequest r = rimless();
   r.second_height = r.height;
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "--second-height"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "second_height"));
   r.second_height = -1e-5;
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "--second-height"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "second_height"));
   r = rimless();
   r.height = 0.9;  // deeper than the wheel's next spoke reaches
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { measure(r); }, "height 0.9"));
