@@ -21,7 +21,7 @@ if(TARGET pdw_mpi)
 endif()
 
 # Tests mirror the source tree; a folder that is not there yet is skipped.
-foreach(dir core model kneed sim ga analysis evolve io mpi render models commands app package fuzz sanitizers layers)
+foreach(dir core model kneed sim ga analysis evolve search io mpi render models commands app package fuzz sanitizers layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

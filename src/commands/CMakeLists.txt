@@ -8,7 +8,7 @@
 file(GLOB PDW_COMMANDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pdw_commands STATIC ${PDW_COMMANDS_SOURCES})
 target_include_directories(pdw_commands PUBLIC ${PDW_SOURCE_ROOT}/src)
-target_link_libraries(pdw_commands PUBLIC pdw_models pdw_evolve pdw_io pdw_analysis pdw_walker_mpi nlohmann_json::nlohmann_json)
+target_link_libraries(pdw_commands PUBLIC pdw_models pdw_search pdw_evolve pdw_io pdw_analysis pdw_walker_mpi nlohmann_json::nlohmann_json)
 foreach(lib pdw_walker_video pdw_plot)
   if(TARGET ${lib})
     target_link_libraries(pdw_commands PUBLIC ${lib})

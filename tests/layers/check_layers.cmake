@@ -8,7 +8,7 @@
 # Eigen, a file of the same folder by its bare name) are not layers.  ALLOWED lists accepted
 # climbs, one "file -> include" a line ('#' starts a comment, each entry says why).
 cmake_minimum_required(VERSION 3.16)
-set(PDW_LAYERS "app" "commands" "models mpi render" "io" "evolve" "sim ga kneed" "analysis model" "core")
+set(PDW_LAYERS "app" "commands" "models mpi render" "io" "search" "evolve" "sim ga kneed" "analysis model" "core")
 
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers: -DROOT=<source root> is required")

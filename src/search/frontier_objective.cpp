@@ -1,0 +1,175 @@
+#include "search/frontier_objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "analysis/energetics.hpp"
+#include "analysis/fixed_point.hpp"
+#include "analysis/floquet.hpp"
+#include "core/number_text.hpp"
+#include "evolve/kneed_walk.hpp"
+#include "kneed/from_genes.hpp"
+
+namespace pdw::search {
+namespace {
+
+// |x_N − x_{N−k}|_inf of the walk's last section against the one k strides before.
+double spread(const analysis::GaitSeries& walk, int k) {
+  const auto& x = walk.sections;
+  if (x.size() <= static_cast<std::size_t>(k)) return std::numeric_limits<double>::infinity();
+  return (x.back() - x[x.size() - 1 - static_cast<std::size_t>(k)]).cwiseAbs().maxCoeff();
+}
+
+// The lag 1..max_period the last sections repeat with most closely (the smaller on a tie).
+int closest_lag(const analysis::GaitSeries& walk, int max_period) {
+  int best = 1;
+  for (int k = 2; k <= max_period; ++k)
+    if (spread(walk, k) < spread(walk, best)) best = k;
+  return best;
+}
+
+// The orbit's own period: the smallest divisor d of k whose d-step image is the orbit's start
+// (P^k's fixed point is also one of P^d when the gait repeats sooner, e.g. a period-1 orbit found
+// on P^2 near its flip).
+int own_period(const std::vector<Eigen::VectorXd>& points, int k, double tolerance) {
+  for (int d = 1; d < k; ++d)
+    if (k % d == 0 && static_cast<int>(points.size()) > d &&
+        (points[static_cast<std::size_t>(d)] - points[0]).cwiseAbs().maxCoeff() <= tolerance)
+      return d;
+  return k;
+}
+
+analysis::AnalysisSettings newton_settings() {
+  analysis::AnalysisSettings s;
+  s.newton_max_iterations = 12;  // from a settled walk Newton needs 2-4; a walk that has not settled is not reached
+  return s;
+}
+
+}  // namespace
+
+GaitAtSlope gait_at_slope(const Walker& walker, double slope, const GaitCheckSettings& settings) {
+  GaitAtSlope g;
+  g.slope = slope;
+  Walker w = walker;
+  w.slope = slope;
+  evolve::KneedWalker k;
+  try {
+    k = {kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
+  } catch (const std::exception& e) {
+    g.failure = std::string("the exact model cannot start this walker: ") + e.what();
+    return g;
+  }
+  const analysis::GaitSeries walk = evolve::kneed_gait_series(k, settings.walk_steps);
+  g.steps = walk.steps();
+  if (walk.fell) {
+    g.failure = "falls after " + std::to_string(g.steps) + " strides (" + walk.failure + ")";
+    return g;
+  }
+  const int lag = closest_lag(walk, settings.max_period);
+  if (!(spread(walk, lag) <= 10.0 * settings.settle_tolerance)) {
+    g.failure = "not settled: the last sections repeat at best every " + std::to_string(lag) + " strides, " +
+                significant_text(spread(walk, lag), 3) + " apart";
+    return g;
+  }
+  const analysis::StrideMap map = evolve::kneed_section_map(k), jacobian = evolve::kneed_section_jacobian(k);
+  const analysis::AnalysisSettings newton = newton_settings();
+  analysis::FixedPointResult orbit = analysis::find_fixed_point(map, walk.sections.back(), lag, newton, &jacobian);
+  if (!orbit.converged) {
+    g.failure = "no period-" + std::to_string(lag) + " orbit from the walk's end: " + orbit.failure;
+    return g;
+  }
+  auto points = analysis::orbit_points(map, orbit.fixed_point, lag);
+  g.period = own_period(points, lag, newton.periodicity_tolerance);
+  if (g.period != lag) {
+    orbit = analysis::find_fixed_point(map, orbit.fixed_point, g.period, newton, &jacobian);
+    if (!orbit.converged) {
+      g.failure = "no period-" + std::to_string(g.period) + " orbit: " + orbit.failure;
+      return g;
+    }
+    points = analysis::orbit_points(map, orbit.fixed_point, g.period);
+  }
+  const analysis::FloquetMultipliers m = analysis::floquet_multipliers(orbit.jacobian, newton);
+  if (!m.ok) {
+    g.failure = "multipliers: " + m.failure;
+    return g;
+  }
+  g.max_multiplier = m.max_modulus;
+  g.end_distance = analysis::distance_to_nearest(walk.sections.back(), points);
+  g.cost_of_transport = analysis::specific_cost_of_transport(walk.energy_lost, walk.step_lengths, walk.mass, walk.gravity,
+                                                             g.steps - g.period, g.steps);
+  if (!m.stable) {
+    g.failure = "the period-" + std::to_string(g.period) + " orbit is unstable (max |λ| " + significant_text(g.max_multiplier, 3) + ")";
+    return g;
+  }
+  if (!(g.end_distance <= settings.settle_tolerance)) {
+    g.failure = "the walk ends " + significant_text(g.end_distance, 3) + " from its stable period-" + std::to_string(g.period) +
+                " orbit (tolerance " + significant_text(settings.settle_tolerance, 3) + ")";
+    return g;
+  }
+  g.reached = true;
+  return g;
+}
+
+void validate(const ObjectiveSettings& s) {
+  const auto bad = [](const std::string& field, double value, const std::string& expected) {
+    throw std::invalid_argument("frontier objective: " + field + " = " + significant_text(value, 6) + ", expected " + expected);
+  };
+  if (!(s.slope_min > 0.0 && s.slope_min < 1.5)) bad("slope_min", s.slope_min, "a slope in (0, 1.5) rad");
+  if (!(s.slope_max > s.slope_min && s.slope_max < 1.5)) bad("slope_max", s.slope_max, "above slope_min and below 1.5 rad");
+  if (!(s.slope_step > 0.0 && s.slope_step <= s.slope_max - s.slope_min)) bad("slope_step", s.slope_step, "> 0 and at most slope_max - slope_min");
+  if (s.bisections < 0 || s.bisections > 30) bad("bisections", s.bisections, "0..30");
+  if (s.misses < 1 || s.misses > 1000) bad("misses", s.misses, "1..1000");
+  if (s.gait.walk_steps < 2 * s.gait.max_period + 1) bad("walk_steps", s.gait.walk_steps, "at least 2 x max_period + 1");
+  if (s.gait.max_period < 1 || s.gait.max_period > 16) bad("max_period", s.gait.max_period, "1..16");
+  if (!(s.gait.settle_tolerance > 0.0 && s.gait.settle_tolerance < 1.0)) bad("settle_tolerance", s.gait.settle_tolerance, "in (0, 1)");
+}
+
+FrontierValue frontier_value(const Walker& walker, const ObjectiveSettings& settings) {
+  FrontierValue v;
+  GaitAtSlope longest;
+  std::optional<GaitAtSlope> pass;
+  double fail_slope = std::numeric_limits<double>::quiet_NaN();
+  const auto try_slope = [&](double slope) {
+    ++v.slopes_tried;
+    GaitAtSlope g = gait_at_slope(walker, slope, settings.gait);
+    if (!g.reached && (v.slopes_tried == 1 || g.steps > longest.steps)) longest = g;
+    return g;
+  };
+  // Up the ladder: every rung until `misses` rungs in a row are not reached after one was (the
+  // reached slopes need not be an interval: a start from rest is knife-edge, docs/frontier.md).
+  const int rungs = static_cast<int>(std::floor((settings.slope_max - settings.slope_min) / settings.slope_step + 1e-9));
+  int missed = 0;
+  for (int i = 0; i <= rungs; ++i) {
+    const double slope = settings.slope_min + i * settings.slope_step;
+    GaitAtSlope g = try_slope(slope);
+    if (g.reached) {
+      pass = g;
+      missed = 0;
+      fail_slope = std::numeric_limits<double>::quiet_NaN();
+    } else if (pass) {
+      if (missed == 0) fail_slope = slope;
+      if (++missed >= settings.misses) break;
+    }
+  }
+  if (!pass) {
+    v.top = longest;
+    v.score = -1.0 + 0.99 * static_cast<double>(longest.steps) / settings.gait.walk_steps;
+    return v;
+  }
+  if (std::isfinite(fail_slope))
+    for (int i = 0; i < settings.bisections; ++i) {
+      const double mid = 0.5 * (pass->slope + fail_slope);
+      GaitAtSlope g = try_slope(mid);
+      if (g.reached) pass = g;
+      else fail_slope = mid;
+    }
+  v.reached = true;
+  v.top = *pass;
+  // The tie-break among walkers of the same frontier slope, below the bisection's resolution.
+  v.score = pass->slope + tie_break * (1.0 - pass->max_multiplier);
+  return v;
+}
+
+}  // namespace pdw::search
