@@ -22,6 +22,7 @@ std::string command_line(const pdw::commands::FrontierRequest& r) {
     << s.theta_max << " --slope-min " << o.slope_min << " --slope-max " << o.slope_max << " --slope-step " << o.slope_step
     << " --misses " << o.misses << " --bisections " << o.bisections << " --walk-steps " << o.gait.walk_steps << " --max-period " << o.gait.max_period
     << " --settle-tolerance " << o.gait.settle_tolerance;
+  if (o.gait.start_perturbation > 0) c << " --start-perturbation " << o.gait.start_perturbation;
   if (!r.start_from.empty()) {
     c << " --start-from";
     for (const auto& f : r.start_from) c << ' ' << f.file;
@@ -73,6 +74,8 @@ void add_frontier(CLI::App& app) {
   add_setting_flag(*cmd, "--max-period", obj.gait.max_period, integer_setting(1, 16, "strides", "Longest gait period that counts"));
   add_setting_flag(*cmd, "--settle-tolerance", obj.gait.settle_tolerance,
                    number_setting(1e-15, 0.999, "section units", "The walk's end to its orbit that counts as reached"));
+  add_setting_flag(*cmd, "--start-perturbation", obj.gait.start_perturbation,
+                   number_setting(0, 0.099, "rad", "A slope counts only when the starts at theta -/+ this reach a stable gait too (0: off)"));
   add_setting_flag(*cmd, "--best", o->best, integer_setting(1, 1000, "starts", "Best starts whose walkers make the table and are written"));
   add_setting_flag(*cmd, "--table-step", o->table_step, number_setting(1e-6, 0.1, "rad", "Slope step of the frontier table"));
   add_setting_flag(*cmd, "--threads", s.threads, pdw::app::field_setting("ga.threads", "Threads (0 = all cores)"));

@@ -73,6 +73,7 @@ nlohmann::json search_settings_json(const search::SearchSettings& s) {
             {"walk_steps", o.gait.walk_steps},
             {"max_period", o.gait.max_period},
             {"settle_tolerance", o.gait.settle_tolerance},
+            {"start_perturbation", o.gait.start_perturbation},
             {"tie_break", search::tie_break}}},
           {"model", "exact (src/kneed)"},
           {"optimiser", "pagmo2 cmaes (force_bounds, one generation per call with memory)"}};

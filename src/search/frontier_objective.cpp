@@ -108,6 +108,19 @@ GaitAtSlope gait_at_slope(const Walker& walker, double slope, const GaitCheckSet
                 " orbit (tolerance " + significant_text(settings.settle_tolerance, 3) + ")";
     return g;
   }
+  if (settings.start_perturbation > 0.0)
+    for (const double sign : {-1.0, 1.0}) {
+      Walker nearby = walker;
+      nearby.genes.theta += sign * settings.start_perturbation;
+      GaitCheckSettings alone = settings;
+      alone.start_perturbation = 0.0;
+      const GaitAtSlope n = gait_at_slope(nearby, slope, alone);
+      if (!n.reached) {
+        g.failure = "knife-edge start: from theta " + std::string(sign < 0 ? "-" : "+") + " " +
+                    significant_text(settings.start_perturbation, 3) + ": " + n.failure;
+        return g;
+      }
+    }
   g.reached = true;
   return g;
 }
@@ -124,6 +137,8 @@ void validate(const ObjectiveSettings& s) {
   if (s.gait.walk_steps < 2 * s.gait.max_period + 1) bad("walk_steps", s.gait.walk_steps, "at least 2 x max_period + 1");
   if (s.gait.max_period < 1 || s.gait.max_period > 16) bad("max_period", s.gait.max_period, "1..16");
   if (!(s.gait.settle_tolerance > 0.0 && s.gait.settle_tolerance < 1.0)) bad("settle_tolerance", s.gait.settle_tolerance, "in (0, 1)");
+  if (!(s.gait.start_perturbation >= 0.0 && s.gait.start_perturbation < 0.1))
+    bad("start_perturbation", s.gait.start_perturbation, "in [0, 0.1) rad");
 }
 
 FrontierValue frontier_value(const Walker& walker, const ObjectiveSettings& settings) {

@@ -7,7 +7,8 @@
 // its start; Newton (exact Jacobian) finds the orbit of P^k from the walk's last section, k <= 8
 // the lag its last sections repeat with most closely (reduced to the orbit's own period); the
 // slope counts as *reached* when that orbit is stable (max |λ| < 1) and the walk ended within
-// `settle_tolerance` of it (nearest phase).
+// `settle_tolerance` of it (nearest phase); with `start_perturbation`, the walks from the start's
+// θ ± that must reach a stable gait as well.
 //
 // frontier_value climbs a ladder of slopes (slope_min, slope_min + slope_step, ... slope_max) until
 // `misses` rungs in a row are not reached after one was, then bisects between the highest reached
@@ -31,6 +32,10 @@ struct GaitCheckSettings {
   int walk_steps = 60;             // strides walked from the start at each slope
   int max_period = 8;              // gaits of period 1..max_period count
   double settle_tolerance = 1e-3;  // [section units] the walk's end to its orbit
+  // > 0: the slope counts only when the walks from θ − this and θ + this [rad] (the same push)
+  // reach a stable gait too: a start that is not knife-edge, which the ODE walker (another model
+  // of the same start, docs/certify.md) is likelier to reach as well.  0: the start alone.
+  double start_perturbation = 0.0;
 };
 
 struct GaitAtSlope {

@@ -32,4 +32,13 @@ TEST(FrontierObjective, TheRecordWalkersFrontierLiesBetweenItsOwnSlopeAndItsChao
   EXPECT_TRUE(v.top.reached);
 }
 
+TEST(FrontierObjective, AKnifeEdgeStartIsNotReachedWithTheStartPerturbed) {
+  search::GaitCheckSettings perturbed;
+  perturbed.start_perturbation = 0.05;  // θ 0.214 ± 0.05: starts the record walker does not walk from at 0.12
+  const search::GaitAtSlope g = search::gait_at_slope(record_walker(), 0.12, perturbed);
+  EXPECT_FALSE(g.reached);
+  EXPECT_EQ(g.failure.rfind("knife-edge start: from theta ", 0), 0u) << g.failure;
+  EXPECT_EQ(g.period, 2);  // the start itself still reaches its period-2 gait
+}
+
 }  // namespace

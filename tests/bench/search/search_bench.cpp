@@ -5,7 +5,8 @@
 // fitness, `walker.fitness = "stability"`, which the from-rest curricula evolve with), in one
 // process.  The genomes: a seed walker and 9 points uniform within ±5 % of each gene's range of
 // it, as a seeded start's first population (docs/frontier.md).  Also one slope's verdict
-// (search::gait_at_slope) against one ODE walk of the same strides, the unit both are made of.
+// (search::gait_at_slope) against one ODE walk of the same strides at the GA's dt and at the
+// certificate's, the unit both are made of.
 //   bench_search [WALKER.json]   (default assets/walkers/evolved-stability-rest-slope0.12.json)
 #include <cstdio>
 #include <random>
@@ -86,8 +87,12 @@ int main(int argc, char** argv) {
   sim.dt = 0.005;
   const Seconds exact_slope = per_call([&] { sink = search::gait_at_slope(seed, seed.slope, g).max_multiplier; }, 2.0);
   const Seconds ode_walk = per_call([&] { sink = evolve::walker_gait_series(seed, sim, g.walk_steps).steps(); }, 2.0);
-  row("ODE walk of 60 strides at dt 0.005 (baseline)", ode_walk, 1);
-  std::snprintf(note, sizeof note, "%.1fx the ODE walk's rate", ode_walk.cpu / exact_slope.cpu);
+  sim.dt = 0.001;  // the certificate's dt (docs/certify.md)
+  const Seconds ode_walk_fine = per_call([&] { sink = evolve::walker_gait_series(seed, sim, g.walk_steps).steps(); }, 2.0);
+  row("ODE walk of 60 strides at dt 0.005, the GA's (baseline)", ode_walk, 1);
+  row("ODE walk of 60 strides at dt 0.001, the certificate's", ode_walk_fine, 1);
+  std::snprintf(note, sizeof note, "%.1fx the dt-0.005 ODE walk's rate, %.1fx the dt-0.001 one's", ode_walk.cpu / exact_slope.cpu,
+                ode_walk_fine.cpu / exact_slope.cpu);
   row("one slope's verdict in the exact model (60-stride walk + Newton, exact J)", exact_slope, 1, note);
   return 0;
 }
