@@ -2,6 +2,7 @@
 // the steepest slope a gene walker's gait is stable on and reached from its start, in the exact
 // model (docs/frontier.md).  The work is commands::frontier; this file defines the flags and
 // reports.
+#include <charconv>
 #include <sstream>
 
 #include "app/command_registry.hpp"
@@ -11,22 +12,32 @@
 
 namespace {
 
+// The shortest text that reads back as `v` (0.05, not 0.050000000000000003).
+struct Shortest {
+  double v;
+  friend std::ostream& operator<<(std::ostream& o, Shortest s) {
+    char b[32];
+    const auto end = std::to_chars(b, b + sizeof b, s.v).ptr;
+    return o << std::string_view(b, static_cast<std::size_t>(end - b));
+  }
+};
+
 // The command as typed, rebuilt from the request (the walker files' provenance echoes it).
 std::string command_line(const pdw::commands::FrontierRequest& r) {
   const auto& s = r.settings;
   const auto& o = s.objective;
+  using N = Shortest;
   std::ostringstream c;
-  c.precision(17);
   c << "pdw frontier --out " << r.out.string() << (s.with_push ? " --push" : "") << " --starts " << s.starts << " --seed " << s.seed
-    << " --population " << s.population << " --generations " << s.generations << " --sigma " << s.sigma << " --theta-max "
-    << s.theta_max << " --slope-min " << o.slope_min << " --slope-max " << o.slope_max << " --slope-step " << o.slope_step
+    << " --population " << s.population << " --generations " << s.generations << " --sigma " << N{s.sigma} << " --theta-max "
+    << N{s.theta_max} << " --slope-min " << N{o.slope_min} << " --slope-max " << N{o.slope_max} << " --slope-step " << N{o.slope_step}
     << " --misses " << o.misses << " --bisections " << o.bisections << " --walk-steps " << o.gait.walk_steps << " --max-period " << o.gait.max_period
-    << " --settle-tolerance " << o.gait.settle_tolerance;
-  if (o.gait.start_perturbation > 0) c << " --start-perturbation " << o.gait.start_perturbation;
+    << " --settle-tolerance " << N{o.gait.settle_tolerance};
+  if (o.gait.start_perturbation > 0) c << " --start-perturbation " << N{o.gait.start_perturbation};
   if (!r.start_from.empty()) {
     c << " --start-from";
     for (const auto& f : r.start_from) c << ' ' << f.file;
-    c << " --start-spread " << s.seed_spread;
+    c << " --start-spread " << N{s.seed_spread};
   }
   return c.str();
 }

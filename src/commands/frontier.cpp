@@ -58,9 +58,17 @@ void prepare_folder(const FrontierRequest& r, const nlohmann::json& settings) {
       bad_request("pdw frontier: --resume: " + file.string() + " is not JSON: " + e.what());
     }
     // Any setting but the number of starts: start i's result depends on the seed and i only, so a
-    // search may be resumed with more starts (or fewer: the checkpoints beyond are left alone).
+    // search may be resumed with more starts (or fewer: the checkpoints beyond are left alone).  A
+    // setting the folder's file predates is its default (e.g. objective.start_perturbation 0).
+    const nlohmann::json defaults = search_settings_json(search::SearchSettings{});
+    const auto same = [](const nlohmann::json& was, const nlohmann::json& is, const nlohmann::json& fallback) {
+      if (!was.is_object() || !is.is_object()) return was == is;
+      for (const auto& [k, v] : is.items())
+        if (was.contains(k) ? was[k] != v : !(fallback.is_object() && fallback.contains(k) && fallback[k] == v)) return false;
+      return true;
+    };
     for (const auto& [key, value] : settings.items())
-      if (key != "starts" && (!old.contains(key) || old[key] != value))
+      if (key != "starts" && (old.contains(key) ? !same(old[key], value, defaults.value(key, nlohmann::json())) : defaults.value(key, nlohmann::json()) != value))
         bad_request("pdw frontier: --resume: " + file.string() + " was a search with " + key + " = " +
                     (old.contains(key) ? old[key].dump() : std::string("(none)")) + ", this one has " + value.dump() +
                     ": resume with the same settings, or choose another folder");
