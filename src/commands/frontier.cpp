@@ -36,7 +36,7 @@ std::vector<Walker> seed_walkers(const std::vector<WalkerInput>& inputs) {
     try {
       seeds.push_back(io::load_walker_file(in.file, in.allow_out_of_range).walker);
     } catch (const io::WalkerFileError& e) {
-      bad_request(std::string("pdw frontier: --start-from ") + in.file + ": " + e.what());
+      bad_request("pdw frontier: " + field("start_from") + " " + in.file + ": " + e.what());
     }
   }
   return seeds;
@@ -47,15 +47,15 @@ void prepare_folder(const FrontierRequest& r, const nlohmann::json& settings) {
   const fs::path file = r.out / "settings.json";
   const bool exists = fs::exists(file) || fs::is_directory(r.out / "starts");
   if (exists && !r.resume)
-    bad_request("pdw frontier: --out " + r.out.string() + " already holds a frontier search: pass --resume to continue it, "
-                "or choose another folder");
+    bad_request("pdw frontier: " + field("out") + " " + r.out.string() + " already holds a frontier search: pass " + field("resume") +
+                " to continue it, or choose another folder");
   if (r.resume && fs::exists(file)) {
     nlohmann::json old;
     try {
       std::ifstream in(file);
       old = nlohmann::json::parse(in);
     } catch (const std::exception& e) {
-      bad_request("pdw frontier: --resume: " + file.string() + " is not JSON: " + e.what());
+      bad_request("pdw frontier: " + field("resume") + ": " + file.string() + " is not JSON: " + e.what());
     }
     // Any setting but the number of starts: start i's result depends on the seed and i only, so a
     // search may be resumed with more starts (or fewer: the checkpoints beyond are left alone).  A
@@ -69,7 +69,7 @@ void prepare_folder(const FrontierRequest& r, const nlohmann::json& settings) {
     };
     for (const auto& [key, value] : settings.items())
       if (key != "starts" && (old.contains(key) ? !same(old[key], value, defaults.value(key, nlohmann::json())) : defaults.value(key, nlohmann::json()) != value))
-        bad_request("pdw frontier: --resume: " + file.string() + " was a search with " + key + " = " +
+        bad_request("pdw frontier: " + field("resume") + ": " + file.string() + " was a search with " + key + " = " +
                     (old.contains(key) ? old[key].dump() : std::string("(none)")) + ", this one has " + value.dump() +
                     ": resume with the same settings, or choose another folder");
   }
@@ -140,9 +140,9 @@ const search::StartResult& start_of(const std::vector<search::StartResult>& star
 }  // namespace
 
 FrontierResult frontier(const FrontierRequest& r, const Note& note) {
-  if (r.out.empty()) bad_request("pdw frontier: --out is required (the search checkpoints every start there)");
-  if (r.best < 1 || r.best > 1000) bad_request("pdw frontier: --best " + std::to_string(r.best) + ": expected 1..1000");
-  if (!(r.table_step > 0.0 && r.table_step <= 0.1)) bad_request("pdw frontier: --table-step " + significant_text(r.table_step, 6) + ": expected in (0, 0.1] rad");
+  if (r.out.empty()) bad_request("pdw frontier: " + field("out") + " is required (the search checkpoints every start there)");
+  if (r.best < 1 || r.best > 1000) bad_request("pdw frontier: " + field("best") + " " + std::to_string(r.best) + ": expected 1..1000");
+  if (!(r.table_step > 0.0 && r.table_step <= 0.1)) bad_request("pdw frontier: " + field("table_step") + " " + significant_text(r.table_step, 6) + ": expected in (0, 0.1] rad");
   FrontierRequest request = r;
   request.settings.seeds = seed_walkers(r.start_from);
   try {
@@ -158,14 +158,13 @@ FrontierResult frontier(const FrontierRequest& r, const Note& note) {
     try {
       done = read_start_files(r.out);
     } catch (const std::runtime_error& e) {
-      bad_request(std::string("pdw frontier: --resume: ") + e.what());
+      bad_request("pdw frontier: " + field("resume") + ": " + e.what());
     }
     std::erase_if(done, [&](const search::StartResult& d) { return d.start >= s.starts; });
     for (const auto& d : done)
       if (d.seed != search::start_seed(s.seed, d.start))
-        bad_request("pdw frontier: --resume: " + start_file(r.out, d.start).string() + " is not start " + std::to_string(d.start) +
-                    " of this search (its seed or index does not fit --seed " + std::to_string(s.seed) + ", --starts " +
-                    std::to_string(s.starts) + ")");
+        bad_request("pdw frontier: " + field("resume") + ": " + start_file(r.out, d.start).string() + " is not start " +
+                    std::to_string(d.start) + " of this search (its seed does not fit " + field("seed") + " " + std::to_string(s.seed) + ")");
     result.resumed = static_cast<int>(done.size());
     if (!done.empty()) say(note, "resuming: " + std::to_string(done.size()) + " of " + std::to_string(s.starts) + " starts already done");
   }

@@ -81,13 +81,13 @@ TEST(FrontierCommand, AFolderWithASearchNeedsResumeAndTheSameSettings) {
   FrontierRequest one = small(dir.path());
   one.settings.starts = 1;
   pdw::commands::frontier(one);
-  EXPECT_EQ(failure_of(small(dir.path())), "pdw frontier: --out " + dir.path().string() +
-                                               " already holds a frontier search: pass --resume to continue it, or choose "
+  EXPECT_EQ(failure_of(small(dir.path())), "pdw frontier: out " + dir.path().string() +
+                                               " already holds a frontier search: pass resume to continue it, or choose "
                                                "another folder");
   FrontierRequest other = small(dir.path());
   other.resume = true;
   other.settings.seed = 2;
-  EXPECT_EQ(failure_of(other), "pdw frontier: --resume: " + (dir.path() / "settings.json").string() +
+  EXPECT_EQ(failure_of(other), "pdw frontier: resume: " + (dir.path() / "settings.json").string() +
                                    " was a search with seed = 1, this one has 2: resume with the same settings, or choose "
                                    "another folder");
 }
@@ -99,9 +99,9 @@ TEST(FrontierCommand, BadInputIsRefusedNamingIt) {
   EXPECT_EQ(failure_of(r), "pdw frontier: frontier search: population = 4, expected 5..1000 (pagmo's CMA-ES needs at least 5)");
   r = small(dir.path());
   r.start_from = {{pdw_test::walkers + "compass-gait.json", false}};
-  EXPECT_NE(failure_of(r).find("pdw frontier: --start-from " + pdw_test::walkers + "compass-gait.json: "), std::string::npos);
+  EXPECT_NE(failure_of(r).find("pdw frontier: start_from " + pdw_test::walkers + "compass-gait.json: "), std::string::npos);
   r = small("");
-  EXPECT_EQ(failure_of(r), "pdw frontier: --out is required (the search checkpoints every start there)");
+  EXPECT_EQ(failure_of(r), "pdw frontier: out is required (the search checkpoints every start there)");
   EXPECT_FALSE(fs::exists(dir.path() / "settings.json"));  // nothing is written for a refused request
 }
 
