@@ -5,11 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/folder_lock.hpp"
 #include "render/video/clip_frame.hpp"
 #include "render/video/filmstrip.hpp"
 #include "render/video/frame_renderer.hpp"
@@ -134,8 +137,30 @@ void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FramePr
              job.mp4, progress);
 }
 
+namespace {
+
+// A frame file of ours: frame_NNNNNN.png.
+bool is_frame_file(const fs::path& name) {
+  const std::string n = name.string();
+  return n.size() == 16 && n.rfind("frame_", 0) == 0 && n.substr(12) == ".png" &&
+         std::all_of(n.begin() + 6, n.begin() + 12, [](char c) { return c >= '0' && c <= '9'; });
+}
+
+void remove_earlier_frames(const fs::path& dir) {
+  std::vector<fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (is_frame_file(entry.path().filename())) frames.push_back(entry.path());
+  for (const auto& f : frames) fs::remove(f);
+}
+
+}  // namespace
+
 void write_video_frames(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress) {
   const RenderSettings& s = job.render;
+  // The folder holds this render's frames and no others: an earlier render's frame_000030.png ..
+  // would read as the continuation of a shorter one.
+  const io::FolderLock lock(job.frames_dir);
+  remove_earlier_frames(job.frames_dir);
   auto renderer = make_frame_renderer(s.width, s.height, s);
   Image image(s.width, s.height);
   for (std::size_t i = 0; i < clips.clip.frames.size(); ++i) {
@@ -161,6 +186,9 @@ void make_video(const VideoJob& job, const std::function<FrameProgress(const std
                 std::ostream& out, std::ostream& err) {
   const RenderSettings& s = job.render;
   const auto t0 = std::chrono::steady_clock::now();
+  // A frames folder another pdw writes is refused before the simulation (io::FolderInUse).
+  std::optional<io::FolderLock> frames_lock;
+  if (!job.frames_dir.empty()) frames_lock.emplace(job.frames_dir);
   VideoClips clips = simulate_video(job);
   const VideoWalk& walk = clips.walk;
   err << "simulated " << walk.time << " time units: " << walk.outcome << ", " << walk.steps << " steps"

@@ -88,6 +88,8 @@ using FrameProgress = std::function<void(long done, long total)>;
 
 // Each output of the job, from the clips simulate_video made.  Files are written atomically.
 void write_video_mp4(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
+// The frames folder is locked (io::FolderLock: io::FolderInUse when another pdw writes it) and
+// holds this render's frame_NNNNNN.png only: an earlier render's are removed first.
 void write_video_frames(const VideoJob& job, const VideoClips& clips, const FrameProgress& progress);
 void write_video_filmstrip(const VideoJob& job, const VideoClips& clips);  // NoCompleteStep as above
 

@@ -1,6 +1,10 @@
 #include "commands/plot.hpp"
 
+#include <filesystem>
+#include <optional>
+
 #include "commands/failure.hpp"
+#include "io/folder_lock.hpp"
 
 namespace pdw::commands {
 
@@ -13,6 +17,10 @@ plot::PlotResult plot_outputs(const PlotRequest& r) {
     bad_request(message_of(e));
   }
   options.runner.gnuplot = r.gnuplot;
+  // One pdw at a time writes the folder (io::FolderInUse); a folder that is not there has nothing
+  // to plot, and plot_directory says so rather than the lock making it.
+  std::optional<io::FolderLock> lock;
+  if (std::filesystem::is_directory(r.dir)) lock.emplace(r.dir);
   try {
     return plot::plot_directory(r.dir, options);
   } catch (const plot::NothingToPlot& e) {

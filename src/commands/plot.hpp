@@ -17,7 +17,8 @@ struct PlotRequest {
 
 // What was drawn, skipped and warned about; a figure gnuplot fails on is in `failures`.
 // Failure::bad_request for formats or a size that do not parse; Failure::unsuccessful when the
-// folder holds nothing to plot.  plot::GnuplotMissing passes through (gnuplot cannot be started).
+// folder holds nothing to plot.  plot::GnuplotMissing passes through (gnuplot cannot be started),
+// and io::FolderInUse when another pdw writes the folder.
 plot::PlotResult plot_outputs(const PlotRequest& request);
 
 }  // namespace pdw::commands

@@ -14,6 +14,7 @@
 #include "io/folder_lock.hpp"
 #include "io/gait_files.hpp"
 #include "io/output_schema.hpp"
+#include "io/run_outputs.hpp"
 #include "io/shipped_assets.hpp"
 #include "io/sim_outputs.hpp"
 #include "render/plot/plot_directory.hpp"
@@ -68,6 +69,7 @@ void analyse(const Job& job, const std::string& walker_file, io::RunResults& res
   io::write_gait_files(job.r.out, results.gait, io::walker_gait_source(walker_file, results.walker, settings.sim));
   results.certificate = evolve::certify_walker(results.walker, settings, &results.gait);
   io::write_certificate(job.r.out, *results.certificate);
+  results.made.insert(results.made.end(), {file::gait_json, file::return_map_csv, file::certificate_json});
   say(p.note, "wrote " + (job.r.out / file::gait_json).string() + ", " + file::return_map_csv + ", " + file::certificate_json +
                   " (" + results.certificate->verdict_line() + ")");
 }
@@ -86,7 +88,7 @@ SimResult simulate(const Job& job, const Walker& walker, const std::string& walk
 }
 
 #if defined(PDW_HAS_RENDER)
-void video(const Job& job, const io::RunResults& results, const std::string& walker_file, const RunProgress& p) {
+void video(const Job& job, io::RunResults& results, const std::string& walker_file, const RunProgress& p) {
   // A filmstrip shows one complete step: only a walker that took one can have it.
   const bool stepped = results.walk.steps >= 2;
   say_stage(p, 4, stepped ? "render gait.mp4 and filmstrip.png" : "render gait.mp4 (no filmstrip: fewer than 2 steps)");
@@ -94,6 +96,8 @@ void video(const Job& job, const io::RunResults& results, const std::string& wal
   v.model = ode_walker_video(walker_file, results.walker);
   if (stepped) v.filmstrip = (job.r.out / file::filmstrip_png).string();
   make_video(v, p.video);
+  results.made.push_back(file::gait_mp4);
+  if (stepped) results.made.push_back(file::filmstrip_png);
 }
 #endif
 
@@ -110,6 +114,11 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   const ExistingRun existing = existing_run(r.resume, r.force);
   const Job job = prepare(r);
   const io::FolderLock lock(r.out);  // the whole pipeline: no other pdw writes here meanwhile
+  // What earlier commands left here would be shown beside this run's own: removed first.
+  const auto removed = io::remove_earlier_outputs(r.out);
+  if (!removed.empty())
+    say(p.note, "removed " + std::to_string(removed.size()) + " files an earlier command left in " + r.out.string() + " (" +
+                    removed.front() + (removed.size() > 1 ? ", ..." : "") + ")");
   RunResult result;
   result.dir = r.out;
   result.config = job.config_file;
@@ -117,23 +126,28 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   const auto evolved = evolve_into(job.config, r.out, existing, p.evolve);
   const std::string best = (r.out / file::best_json).string();
   say_stage(p, 2, "analyse and certify the best walker: period, transient, Floquet multipliers, the exact model, other settings");
-  io::RunResults& results = result.results = {{}, {}, evolved.walker, evolved.robust, {}};
+  io::RunResults& results = result.results = {{}, {}, evolved.walker, evolved.robust, {}, {}};
   analyse(job, best, results, p);
   say_stage(p, 3, "simulate it for " + std::to_string(r.steps) + " steps");
   results.walk = simulate(job, evolved.walker, best, p);
+  results.made.insert(results.made.end(), {file::summary_json, file::trajectory_csv, file::events_csv});
 #if defined(PDW_HAS_RENDER)
   if (!r.no_video) video(job, results, best, p);
 #endif
   say_stage(p, 5, "draw the figures");
   // The figures never stop the report: whatever fails there is a note, and report.md says the rest.
   try {
-    result.figure_failures = plot::plot_directory(r.out).failures;
+    const auto figures = plot::plot_directory(r.out);
+    result.figure_failures = figures.failures;
+    for (const auto& f : figures.written_files()) results.made.push_back(f.lexically_relative(r.out).string());
   } catch (const std::exception& e) {
     result.figure_failures = {std::string("figures: ") + e.what()};
   }
   for (const auto& f : result.figure_failures) say(p.note, "figure failed: " + f);
   say_stage(p, 6, "write report.md and report.html");
+  results.made.insert(results.made.end(), {file::report_md, file::report_html, file::manifest_json});
   io::write_run_report(results, r.out);
+  io::write_run_manifest(r.out, results.made);
   result.verdict_line = io::summarise_run(results).verdict_line();
   return result;
 }

@@ -69,6 +69,8 @@ std::string caption(std::string stem) {
   return stem;
 }
 
+bool made(const RunResults& r, const std::string& file) { return std::find(r.made.begin(), r.made.end(), file) != r.made.end(); }
+
 }  // namespace
 
 std::string RunSummary::verdict_line() const {
@@ -124,24 +126,24 @@ std::string url_path(const std::string& name) {
 }
 }  // namespace
 
-std::string report_markdown(const RunResults& r, const fs::path& dir) {
+std::string report_markdown(const RunResults& r) {
   const RunSummary s = summarise_run(r);
   std::ostringstream md;
   md << "# pdw run\n\n**" << s.verdict_line() << "**\n\n| metric | value |\n|---|---|\n";
   for (const auto& [k, v] : metric_rows(r)) md << "| " << md_cell(k) << " | " << md_cell(v) << " |\n";
   md << "\n";
   // Only what the run made: a run without video has no gait.mp4, a walker that fell before its
-  // second heel strike has no filmstrip.
-  if (fs::exists(dir / schema::file::gait_mp4)) md << "Video: [gait.mp4](gait.mp4)\n\n";
-  if (fs::exists(dir / schema::file::filmstrip_png)) md << "One step: ![filmstrip](filmstrip.png)\n\n";
+  // second heel strike has no filmstrip, and a file an earlier command left is none of these.
+  if (made(r, schema::file::gait_mp4)) md << "Video: [gait.mp4](gait.mp4)\n\n";
+  if (made(r, schema::file::filmstrip_png)) md << "One step: ![filmstrip](filmstrip.png)\n\n";
   for (const char* f : figures)
-    if (fs::exists(dir / "figures" / (std::string(f) + ".png"))) md << "![" << f << "](figures/" << f << ".png)\n";
+    if (made(r, std::string("figures/") + f + ".png")) md << "![" << f << "](figures/" << f << ".png)\n";
   md << "\nFiles: `best.json` (the walker), `evolution.csv`, `gait.json`, `return_map.csv`, `summary.json`, "
         "`trajectory.csv`, `events.csv`, `certificate.json`, `figures/` (PNG, SVG, .gp, .dat), `config.json` (the effective config).\n";
   return md.str();
 }
 
-std::string report_html(const RunResults& r, const fs::path& dir) {
+std::string report_html(const RunResults& r) {
   const RunSummary s = summarise_run(r);
   std::ostringstream h;
   h << "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -154,16 +156,17 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
        "</style></head><body><h1>pdw run</h1><p><b>"
     << html_escape(s.verdict_line()) << "</b></p>";
   // Only what the run made (see report_markdown).
-  if (fs::exists(dir / schema::file::gait_mp4)) h << "<video src=\"gait.mp4\" controls loop></video>";
-  if (fs::exists(dir / schema::file::filmstrip_png))
+  if (made(r, schema::file::gait_mp4)) h << "<video src=\"gait.mp4\" controls loop></video>";
+  if (made(r, schema::file::filmstrip_png))
     h << "<p><img src=\"filmstrip.png\" alt=\"one step of the walker, heel strike to heel strike\"></p>";
   h << "<table>";
   for (const auto& [k, v] : metric_rows(r)) h << "<tr><th>" << html_escape(k) << "</th><td>" << html_escape(v) << "</td></tr>";
   h << "</table>";
   std::vector<fs::path> svgs;
-  if (fs::exists(dir / "figures"))
-    for (const auto& entry : fs::directory_iterator(dir / "figures"))
-      if (entry.path().extension() == ".svg") svgs.push_back(entry.path().filename());
+  for (const auto& f : r.made) {
+    const fs::path p(f);
+    if (p.parent_path() == "figures" && p.extension() == ".svg") svgs.push_back(p.filename());
+  }
   std::sort(svgs.begin(), svgs.end());
   if (!svgs.empty()) h << "<h2>Figures</h2><div class=\"figures\">";
   for (const auto& name : svgs) {
@@ -178,8 +181,8 @@ std::string report_html(const RunResults& r, const fs::path& dir) {
 
 void write_run_report(const RunResults& results, const fs::path& dir) {
   const FolderLock lock(dir);  // creates dir; one pdw at a time writes it
-  write_file_atomically(dir / schema::file::report_md, report_markdown(results, dir));
-  write_file_atomically(dir / schema::file::report_html, report_html(results, dir));
+  write_file_atomically(dir / schema::file::report_md, report_markdown(results));
+  write_file_atomically(dir / schema::file::report_html, report_html(results));
 }
 
 }  // namespace pdw::io

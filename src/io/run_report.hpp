@@ -2,11 +2,12 @@
 // The report `pdw run` ends with: report.md and report.html in the output folder, built from the
 // stages' results (the long simulation, the gait analysis, the best walker), the very values
 // written into summary.json, gait.json and best.json; it shows the video, filmstrip and figures
-// that the folder holds.
+// the run made (RunResults::made, its manifest), never other files the folder holds.
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/gait_analysis.hpp"
 #include "evolve/certify.hpp"
@@ -35,11 +36,14 @@ struct RunResults {
   Walker walker;
   bool robust = false;  // the walker passed the robustness check
   std::optional<evolve::Certificate> certificate;
+  // The files the run made, relative to its folder (manifest.json, io/run_outputs.hpp): the report
+  // shows the video, filmstrip and figures of this list only.
+  std::vector<std::string> made;
 };
 
 RunSummary summarise_run(const RunResults& results);
-std::string report_markdown(const RunResults& results, const std::filesystem::path& dir);
-std::string report_html(const RunResults& results, const std::filesystem::path& dir);
+std::string report_markdown(const RunResults& results);
+std::string report_html(const RunResults& results);
 // Both into `dir`: report.md and report.html, each written atomically.
 void write_run_report(const RunResults& results, const std::filesystem::path& dir);
 

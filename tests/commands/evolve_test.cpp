@@ -5,13 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "commands_test_support.hpp"
 #include "io/folder_lock.hpp"
 #include "shared/file_text.hpp"
 #include "io/walker_file.hpp"
+#include "shared/locked_folder.hpp"
 #include "shared/test_folder.hpp"
 
 namespace {
@@ -91,19 +90,7 @@ TEST(EvolveCommand, AFreshRunOnAFolderHoldingACheckpointIsRefusedUnlessForced) {
 // Another process writing the folder: refused by its pid, nothing written.
 TEST(EvolveCommand, AFolderAnotherProcessHoldsIsRefusedNamingItsPid) {
   const pdw_test::TestFolder dir("pdw-commands-evolve-locked");
-  int ready[2], done[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  ASSERT_EQ(::pipe(done), 0);
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const pdw::io::FolderLock lock(dir / "run");
-    char c = 'x';
-    (void)!::write(ready[1], &c, 1);
-    (void)!::read(done[0], &c, 1);
-    ::_exit(0);
-  }
-  char c;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  const pdw_test::LockedFolder held(dir / "run");
   EvolveRequest r;
   r.config = pdw_test::tiny_toml;
   r.out = dir / "run";
@@ -111,13 +98,10 @@ TEST(EvolveCommand, AFolderAnotherProcessHoldsIsRefusedNamingItsPid) {
     evolve(r);
     ADD_FAILURE() << "no error";
   } catch (const pdw::io::FolderInUse& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("'" + (dir / "run").string() + "' is in use by pid " + std::to_string(child), 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("'" + (dir / "run").string() + "' is in use by pid " + std::to_string(held.pid()), 0), 0u)
         << e.what();
   }
-  (void)!::write(done[1], &c, 1);
-  ::waitpid(child, nullptr, 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "run" / "evolution.csv"));
-  for (int fd : {ready[0], ready[1], done[0], done[1]}) ::close(fd);
 }
 
 // Only a gene walker can be evolved: a start walker of another model is refused naming the flag,

@@ -8,6 +8,7 @@
 
 #include "commands/analyse.hpp"
 #include "commands_test_support.hpp"
+#include "shared/locked_folder.hpp"
 #include "shared/test_folder.hpp"
 
 namespace {
@@ -47,6 +48,26 @@ TEST(PlotCommand, BadFormatsOrSizeAreBadRequestsAndAnEmptyFolderIsUnsuccessful) 
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { plot_outputs(r); }, "10x10"));
   r.size = "800x600";
   EXPECT_TRUE(pdw_test::FailsWith([&] { plot_outputs(r); }, pdw::commands::Failure::Kind::unsuccessful, dir.path().string()));
+}
+
+// Another pdw writing the folder: refused naming its pid, before a figure is drawn (issue 26,
+// probe 2: pdw plot wrote into a folder another command was writing).
+TEST(PlotCommand, AFolderAnotherProcessWritesIsRefusedNamingItsPid) {
+  const pdw_test::TestFolder dir("pdw-commands-plot-locked");
+  pdw::commands::AnalyseRequest a;
+  a.model = "simplest";
+  a.out = dir.path();
+  pdw::commands::analyse(a);
+  const pdw_test::LockedFolder held(dir.path());
+  PlotRequest r;
+  r.dir = dir.path().string();
+  try {
+    plot_outputs(r);
+    ADD_FAILURE() << "no error";
+  } catch (const pdw::io::FolderInUse& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by pid " + std::to_string(held.pid())), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "figures"));
 }
 
 }  // namespace

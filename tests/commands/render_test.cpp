@@ -9,12 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "commands/video_models.hpp"
 #include "commands_test_support.hpp"
 #include "mp4_probe.hpp"
 #include "render/video/filmstrip.hpp"
+#include "shared/locked_folder.hpp"
 #include "shared/test_folder.hpp"
 
 namespace {
@@ -46,6 +49,51 @@ TEST(RenderCommand, AShortClipIsWrittenWithItsProgress) {
   EXPECT_GT(last_total, 0);
   EXPECT_EQ(last_done, last_total);
   EXPECT_NE(wrote.str().find((dir / "gait.mp4").string()), std::string::npos) << wrote.str();
+}
+
+// PNG frames into a folder an earlier, longer render wrote (issue 26, probe 4): the folder then
+// holds this render's 30 frames only, not frames 30..59 of the other; files not named as frames stay.
+TEST(RenderCommand, FramesReplaceAnEarlierRendersFramesAndNothingElse) {
+  const pdw_test::TestFolder dir("pdw-commands-render-frames");
+  std::filesystem::create_directories(dir / "frames");
+  for (int k = 0; k < 60; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    std::ofstream(dir / "frames" / name) << "an earlier frame";
+  }
+  std::ofstream(dir / "frames" / "frame_notes.txt") << "the user's";
+  RenderRequest r = clip(dir / "gait.mp4");
+  r.job.mp4.clear();
+  r.job.seconds = 1.0;  // 30 frames at 30 fps
+  r.job.frames_dir = (dir / "frames").string();
+  render_walker(r);
+  std::vector<std::string> frames;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "frames"))
+    if (e.path().filename() != pdw::io::folder_lock_name) frames.push_back(e.path().filename().string());
+  std::sort(frames.begin(), frames.end());
+  ASSERT_EQ(frames.size(), 31u);
+  EXPECT_EQ(frames.front(), "frame_000000.png");
+  EXPECT_EQ(frames[29], "frame_000029.png");
+  EXPECT_EQ(frames.back(), "frame_notes.txt");
+  EXPECT_GT(std::filesystem::file_size(dir / "frames" / "frame_000029.png"), 100u);  // a PNG, not the old text
+}
+
+// A frames folder another pdw writes: refused naming its pid before the simulation (probe 2).
+TEST(RenderCommand, AFramesFolderAnotherProcessWritesIsRefusedNamingItsPid) {
+  const pdw_test::TestFolder dir("pdw-commands-render-locked");
+  const pdw_test::LockedFolder held(dir / "frames");
+  RenderRequest r = clip(dir / "gait.mp4");
+  r.job.frames_dir = (dir / "frames").string();
+  std::ostringstream simulated;
+  try {
+    render_walker(r, {nullptr, nullptr, &simulated});
+    ADD_FAILURE() << "no error";
+  } catch (const pdw::io::FolderInUse& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by pid " + std::to_string(held.pid())), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(simulated.str(), "");
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_000000.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "gait.mp4"));
 }
 
 TEST(RenderCommand, SizeCameraAndSettingsAreCheckedBeforeTheWalkerIsRead) {

@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <fstream>
+
 #include "commands_test_support.hpp"
 #include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
@@ -68,6 +71,35 @@ TEST(RunCommand, WithoutAConfigItRunsTheShippedQuickToml) {
   const std::string shipped = pdw::commands::run_config_file("");  // this build finds its source tree's assets
   EXPECT_EQ(std::filesystem::path(shipped).filename(), "quick.toml");
   EXPECT_TRUE(std::filesystem::exists(shipped)) << shipped;
+}
+
+// A run into a folder that an earlier analyse, plot and render wrote (issue 26, probe 4): their
+// figures, video and sweep are removed before the run, the report shows only what the run made,
+// and manifest.json lists exactly that, every file of it in the folder.
+TEST(RunCommand, WhatEarlierCommandsLeftIsRemovedAndTheReportShowsOnlyWhatTheRunMade) {
+  const pdw_test::TestFolder dir("pdw-commands-run-stale");
+  const auto out = dir / "out";
+  std::filesystem::create_directories(out / "figures");
+  for (const char* f : {"figures/earlier_walker.svg", "figures/earlier_walker.png", "gait.mp4", "filmstrip.png", "sweep.json"})
+    std::ofstream(out / f) << "from an earlier command";
+  std::ofstream(out / "notes.txt") << "the user's";
+  std::vector<std::string> notes;
+  pdw::commands::RunProgress progress;
+  progress.note = [&](const std::string& line) { notes.push_back(line); };
+  const auto r = pdw::commands::run(tiny(out), progress);
+  ASSERT_FALSE(notes.empty());
+  EXPECT_EQ(notes[0].rfind("removed 5 files an earlier command left in " + out.string(), 0), 0u) << notes[0];
+  for (const char* f : {"figures/earlier_walker.svg", "figures/earlier_walker.png", "gait.mp4", "filmstrip.png", "sweep.json"})
+    EXPECT_FALSE(std::filesystem::exists(out / f)) << f;
+  EXPECT_TRUE(std::filesystem::exists(out / "notes.txt"));
+  const std::string html = pdw_test::file_text(out / "report.html");
+  EXPECT_EQ(html.find("earlier_walker"), std::string::npos) << html;
+  EXPECT_EQ(html.find("gait.mp4"), std::string::npos) << html;
+  const auto manifest = nlohmann::json::parse(pdw_test::file_text(out / "manifest.json")).at("files").get<std::vector<std::string>>();
+  EXPECT_EQ(manifest, r.results.made);
+  for (const auto& f : manifest) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  for (const auto& e : std::filesystem::directory_iterator(out / "figures"))  // every figure there is the run's
+    EXPECT_NE(std::find(manifest.begin(), manifest.end(), "figures/" + e.path().filename().string()), manifest.end()) << e.path();
 }
 
 }  // namespace
