@@ -17,6 +17,11 @@ std::string text(double v) { return message_text(v); }
 
 }  // namespace
 
+double render_memory_bytes(const RenderSettings& s) {
+  const double pixels = double(s.width) * double(s.height);
+  return 120e6 + pixels * (4.0 * s.queue_frames + 41.0 + 8.0 * s.msaa_samples);
+}
+
 void validate(const RenderSettings& s) {
   require(s.width >= 16 && s.width <= 8192 && s.width % 2 == 0, "width", std::to_string(s.width),
           "an even number of pixels in [16, 8192]");
@@ -31,6 +36,12 @@ void validate(const RenderSettings& s) {
           std::to_string(s.msaa_samples), "0, 2 or 4");
   require(s.queue_frames >= 2 && s.queue_frames <= 64, "queue_frames", std::to_string(s.queue_frames),
           "in [2, 64]");
+  const double memory = render_memory_bytes(s);
+  require(memory <= max_render_memory_bytes, "width x height",
+          std::to_string(s.width) + "x" + std::to_string(s.height) + " (msaa_samples " + std::to_string(s.msaa_samples) +
+              ", queue_frames " + std::to_string(s.queue_frames) + ")",
+          "a render within the memory limit of " + significant_text(max_render_memory_bytes / 1e9, 3) + " GB, but it needs about " +
+              significant_text(memory / 1e9, 3) + " GB: use a smaller size or fewer samples");
   const auto& c = s.camera;
   require(std::isfinite(c.distance) && c.distance >= 0, "camera.distance", text(c.distance),
           ">= 0 (0 = automatic)");

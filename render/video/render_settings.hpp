@@ -37,7 +37,16 @@ struct RenderSettings {
   CameraSettings camera;
 };
 
-// Throws std::invalid_argument naming the field, its value and what was expected.
+// The memory a render with these settings takes, in bytes, as measured (maximum resident size of
+// `pdw render --seconds 0.1` at 1280x720 and 2560x1440, MSAA 0 and 4, docs/reliability.md): about
+// 120 MB, plus per pixel 4 bytes for each queued frame, 41 for the rest of the pipeline (the
+// renderer's buffers, colour conversion, x264's frames) and 8 for each MSAA sample.
+double render_memory_bytes(const RenderSettings& settings);
+// What validate lets a render take: 8192x8192 at MSAA 4 took 5.6 GB for 3 frames.
+inline constexpr double max_render_memory_bytes = 2.0 * 1024 * 1024 * 1024;
+
+// Throws std::invalid_argument naming the field, its value and what was expected, and for a
+// size, sample count and queue whose render_memory_bytes exceed max_render_memory_bytes.
 void validate(const RenderSettings& settings);
 
 }  // namespace pdw::render

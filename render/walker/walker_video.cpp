@@ -67,7 +67,7 @@ void write_png(const fs::path& path, const Image& image) {
 // A frame every 1/fps, for the simulated time asked for (and a frame more) or the steps.
 VideoLimits video_limits(const VideoJob& job) {
   VideoLimits limits;
-  limits.max_time = job.steps > 0 ? 600.0 : job.seconds + 2.0 / job.render.fps;
+  limits.max_time = job.steps > 0 ? max_video_time : job.seconds + 2.0 / job.render.fps;
   limits.max_steps = job.steps;
   limits.frame_interval = 1.0 / job.render.fps;
   return limits;
@@ -87,6 +87,12 @@ void check_video_job(const VideoJob& job) {
   // 0 was once taken for "the default" (10 time units) and NaN for anything: now neither passes.
   if (job.steps < 0 || (job.steps == 0 && !(job.seconds > 0 && std::isfinite(job.seconds))))
     throw VideoJobError("nothing to simulate: expected " + field("seconds") + " > 0 or " + field("steps") + " >= 1");
+  if (job.steps == 0 && job.seconds > max_video_time)
+    throw VideoJobError(field("seconds") + " = " + message_text(job.seconds) + ": expected at most " + message_text(max_video_time) +
+                        " time units (a video keeps a scene for each of its frames)");
+  if (!job.filmstrip.empty() && (job.tiles < 2 || job.tiles > max_filmstrip_tiles))
+    throw VideoJobError(field("tiles") + " = " + std::to_string(job.tiles) + ": expected a whole number of filmstrip tiles in [2, " +
+                        std::to_string(max_filmstrip_tiles) + "]");
   // Check every output before simulating.
   try {
     if (!job.mp4.empty()) preflight_mp4(job.mp4, job.render);
@@ -108,6 +114,10 @@ VideoClips simulate_video(const VideoJob& job) {
   VideoClips c;
   c.walk = job.model.simulate(video_limits(job));
   // The video lasts the simulated time asked for, or until the walker stopped walking.
+  if (job.steps > 0 && c.walk.steps < job.steps && c.walk.outcome == "walking")
+    throw StepsBeyondVideo(field("steps") + " = " + std::to_string(job.steps) + ": the walker took " + std::to_string(c.walk.steps) +
+                           " steps in " + message_text(max_video_time) +
+                           " time units, the longest a video simulates: ask for fewer steps, or for a length in time units");
   const double duration = job.steps > 0 ? c.walk.time : std::min(seconds, c.walk.time);
   c.clip = video_clip(c.walk, job.model.slope, s.fps, duration);
   return c;
@@ -118,7 +128,7 @@ void prepare_filmstrip(const VideoJob& job, VideoClips& c) {
   // filmstrip from a run continued until the third heel strike (so a frame follows the second).
   if (!has_complete_step(c.clip)) {
     VideoLimits longer = video_limits(job);
-    longer.max_time = 600.0;
+    longer.max_time = max_video_time;
     longer.max_steps = 3;
     const VideoWalk more = job.model.simulate(longer);
     c.strip_clip = video_clip(more, job.model.slope, job.render.fps, more.time);

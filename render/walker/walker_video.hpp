@@ -44,21 +44,31 @@ struct VideoModel {
   std::function<VideoWalk(const VideoLimits&)> simulate;
 };
 
+// The longest walk a video simulates (time units, by seconds or by steps) and the most tiles of
+// a filmstrip: each frame keeps a scene snapshot and each tile is drawn side by side, so these
+// bound the memory a job takes.  check_video_job refuses more before anything is simulated.
+inline constexpr double max_video_time = 600.0;
+inline constexpr int max_filmstrip_tiles = 64;
+
 struct VideoJob {
   VideoModel model;
   RenderSettings render;
-  double seconds = 10.0;     // simulated time shown, or
-  int steps = 0;             // simulate until this many heel strikes instead (0 = by seconds)
+  double seconds = 10.0;     // simulated time shown (at most max_video_time), or
+  int steps = 0;             // simulate until this many heel strikes instead (0 = by seconds), within max_video_time
   std::string mp4;           // files to write; empty = not wanted
   std::string frames_dir;
   std::string filmstrip;
-  int tiles = 8;             // frames in the filmstrip
+  int tiles = 8;             // frames in the filmstrip, [2, max_filmstrip_tiles]
 };
 
 // A job that cannot run (bad settings, nothing to write, an output that cannot be written); the
 // message names the job's field (mp4, frames_dir, filmstrip) where there is one.
 struct VideoJobError : FieldError {
   using FieldError::FieldError;
+};
+// A job by steps whose walker had not taken them when the walk reached max_video_time.
+struct StepsBeyondVideo : std::runtime_error, NamesFields {
+  explicit StepsBeyondVideo(const Message& what) : std::runtime_error(what.text()), NamesFields(what) {}
 };
 // A filmstrip of a walker that never completes a step (it fell or stalled first).
 struct NoCompleteStep : std::runtime_error, NamesFields {
@@ -77,7 +87,8 @@ struct VideoClips {
   const SceneClip& filmstrip_clip() const { return strip_clip.frames.empty() ? clip : strip_clip; }
 };
 
-// Simulates the job's model for the video (std::invalid_argument when it has none).
+// Simulates the job's model for the video (std::invalid_argument when it has none); throws
+// StepsBeyondVideo, before anything is drawn, when a job by steps ends at max_video_time short of them.
 VideoClips simulate_video(const VideoJob& job);
 // For a filmstrip: checks that the clips hold a complete step to show, continuing the walk to the
 // third heel strike when the video is too short to hold one (strip_clip), and throws

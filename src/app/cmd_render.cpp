@@ -22,8 +22,13 @@ void add_render(CLI::App& app) {
   cmd->add_option("--model", a->model, "A gene walker's model: ode (the ODE walker, default) or kneed (the exact model)")
       ->check(CLI::IsMember({"ode", "kneed"}));
   cmd->add_option("--out", job.mp4, "MP4 file to write (H.264, yuv420p, +faststart)");
-  auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::seconds_setting("Simulated time to show"));
-  auto* steps = pdw::app::add_setting_flag(*cmd, "--steps", job.steps, pdw::app::steps_setting("Simulate until this many heel strikes instead"));
+  using pdw::render::max_video_time, pdw::render::max_filmstrip_tiles;
+  const std::string longest = std::to_string(int(max_video_time));
+  auto* secs = pdw::app::add_setting_flag(*cmd, "--seconds", job.seconds, pdw::app::video_seconds_setting("Simulated time to show"));
+  auto* steps = pdw::app::add_setting_flag(
+      *cmd, "--steps", job.steps,
+      pdw::app::steps_setting("Simulate until this many heel strikes instead; a walker that has not taken them in " + longest +
+                              " time units (the longest a video simulates) is an error"));
   secs->excludes(steps);
   cmd->add_option("--fps", job.render.fps, "Frames per simulated time unit")->capture_default_str();
   cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
@@ -33,7 +38,7 @@ void add_render(CLI::App& app) {
   cmd->add_option("--filmstrip", job.filmstrip, "Write one step as a row of frames (PNG), heel and knee strikes marked");
   pdw::app::flag_sets_field(*cmd, "--out", "mp4");
   pdw::app::flag_sets_field(*cmd, "--frames", "frames_dir");
-  cmd->add_option("--tiles", job.tiles, "Frames in the filmstrip")->capture_default_str();
+  pdw::app::add_setting_flag(*cmd, "--tiles", job.tiles, pdw::app::integer_setting(2, max_filmstrip_tiles, "", "Frames in the filmstrip"));
   cmd->add_option("--camera", a->camera, "follow (the camera moves with the hip) or fixed")->capture_default_str();
   cmd->add_option("--distance", job.render.camera.distance, "Camera distance (0 = automatic)")->capture_default_str();
   cmd->add_option("--elevation", job.render.camera.elevation_deg, "Camera elevation, degrees")->capture_default_str();

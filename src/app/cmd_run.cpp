@@ -38,7 +38,7 @@ void add_run(CLI::App& app) {
   pdw::app::flag_sets_field(*cmd, "--out", "mp4");  // gait.mp4 in it
   add_setting_flag(*cmd, "--steps", o->steps, steps_setting("Steps of the long simulation of the best walker"));
   add_setting_flag(*cmd, "--analyse-steps", o->analyse_steps, steps_setting("Steps the analyser simulates"));
-  add_setting_flag(*cmd, "--video-seconds", o->video_seconds, pdw::app::seconds_setting("Simulated time shown in gait.mp4"));
+  add_setting_flag(*cmd, "--video-seconds", o->video_seconds, pdw::app::video_seconds_setting("Simulated time shown in gait.mp4"));
   cmd->add_option("--size", o->size, "Video size WIDTHxHEIGHT (even numbers)")->capture_default_str();
   pdw::app::add_run_folder_flags(*cmd, o->resume, o->force, "Continue an interrupted evolution from OUT/checkpoint.json");
   cmd->add_flag("--no-video", o->no_video, "Skip the MP4 and filmstrip");

@@ -5,6 +5,7 @@
 
 #include "app/command_registry.hpp"
 #include "evolve/experiment_fields.hpp"
+#include "render/walker/walker_video.hpp"  // max_video_time, a plain value also without video
 
 namespace pdw::app {
 namespace {
@@ -47,7 +48,9 @@ evolve::Setting integer_setting(std::int64_t lo, std::int64_t hi, std::string un
 }
 
 evolve::Setting steps_setting(std::string doc) { return integer_setting(1, 10000000, "steps", std::move(doc)); }
-evolve::Setting seconds_setting(std::string doc) { return number_setting(1e-3, 1e6, "time units", std::move(doc)); }
+evolve::Setting video_seconds_setting(std::string doc) {
+  return number_setting(1e-3, render::max_video_time, "time units", std::move(doc));
+}
 
 template <class T>
 CLI::Option* add_setting_flag(CLI::App& command, const std::string& flag, T& target, const evolve::Setting& setting) {

@@ -28,10 +28,10 @@ evolve::Setting field_setting(const std::string& key, std::string doc);
 // A flag's own Setting: a finite number in [lo, hi], or a whole number in [lo, hi].
 evolve::Setting number_setting(double lo, double hi, std::string unit, std::string doc);
 evolve::Setting integer_setting(std::int64_t lo, std::int64_t hi, std::string unit, std::string doc);
-// Heel strikes to simulate, a whole number in [1, 10000000]; simulated time to show, a number in
-// [0.001, 1000000] time units.
+// Heel strikes to simulate, a whole number in [1, 10000000]; simulated time a video shows, a
+// number in [0.001, render::max_video_time] time units.
 evolve::Setting steps_setting(std::string doc);
-evolve::Setting seconds_setting(std::string doc);
+evolve::Setting video_seconds_setting(std::string doc);
 
 // Adds `flag` setting `target` (an integer or floating type, or an optional of one) to the value
 // `setting` accepts; a bad value throws CommandFailed (exit code 2).  The help shows the setting's

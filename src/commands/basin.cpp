@@ -20,6 +20,10 @@ std::vector<double> grid(const std::string& name, const std::string& text) {
 }  // namespace
 
 BasinResult basin(const BasinRequest& r, const Note& note) {
+  // The grid first, its size with it: a grid too large to hold is refused before any work.
+  const std::vector<double> thetas = grid("theta", r.theta), pushes = grid("push", r.push);
+  if (const auto problem = evolve::basin_grid_problem(thetas.size(), pushes.size()))
+    bad_request("pdw basin: " + field("theta") + " x " + field("push") + ": " + *problem);
   // A gene walker in the exact model unless --model ode: the basin's default since it was written.
   const auto model = open_model(r.walker, {.model = r.model, .gene_walker = "kneed", .sim = r.settings.sim}, note);
   const std::optional<Walker> walker = model->genes();
@@ -30,8 +34,8 @@ BasinResult basin(const BasinRequest& r, const Note& note) {
   evolve::BasinSettings& s = result.settings = r.settings;
   s.model = model->name() == "ode_walker" ? evolve::BasinModel::ode : evolve::BasinModel::exact;
   result.model = s.model == evolve::BasinModel::ode ? "ode" : "kneed";
-  s.thetas = grid("theta", r.theta);
-  s.pushes = grid("push", r.push);
+  s.thetas = thetas;
+  s.pushes = pushes;
   try {
     result.basin = evolve::measure_basin(*walker, s);
   } catch (const std::runtime_error& e) {

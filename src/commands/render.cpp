@@ -16,6 +16,8 @@ void make_video(const render::VideoJob& job, const VideoOutput& output) {
     render::make_video(job, frames, output.wrote ? *output.wrote : null, output.simulated ? *output.simulated : null);
   } catch (const render::NoCompleteStep& e) {
     unsuccessful(message_of(e));
+  } catch (const render::StepsBeyondVideo& e) {
+    unsuccessful(message_of(e));
   }
 }
 

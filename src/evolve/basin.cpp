@@ -1,5 +1,7 @@
 #include "evolve/basin.hpp"
 
+#include "core/number_text.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -80,8 +82,16 @@ BasinCell cell(const Walker& walker, const Basin& basin, const BasinSettings& s,
 
 }  // namespace
 
+std::optional<std::string> basin_grid_problem(std::size_t thetas, std::size_t pushes) {
+  const double starts = double(thetas) * double(pushes);
+  if (starts <= double(max_basin_starts)) return std::nullopt;
+  return std::to_string(thetas) + " x " + std::to_string(pushes) + " values give " + significant_text(starts, 6) +
+         " starts, more than the limit of " + std::to_string(max_basin_starts) + ": use a larger STEP or a shorter range";
+}
+
 Basin measure_basin(const Walker& walker, const BasinSettings& s) {
   if (s.thetas.empty() || s.pushes.empty()) throw std::invalid_argument("basin: the theta and push grids must not be empty");
+  if (const auto problem = basin_grid_problem(s.thetas.size(), s.pushes.size())) throw std::invalid_argument("basin: theta x push: " + *problem);
   if (s.steps < 1) throw std::invalid_argument("basin: steps = " + std::to_string(s.steps) + ", expected >= 1");
   if (s.model == BasinModel::ode) prepare_simulation_thread();
   Basin b = orbit_of(walker, s);

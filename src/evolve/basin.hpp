@@ -7,6 +7,7 @@
 // model (src/kneed, no integration noise) or the ODE walker.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@
 namespace pdw::evolve {
 
 enum class BasinModel { exact, ode };
+
+// The most starts a grid may have: each is a walk and a cell kept in memory (about 64 bytes and
+// a failure text), so a grid of 10000 x 10000 values (1e8 starts, 7 GB and growing) is refused
+// before any walk.
+inline constexpr std::size_t max_basin_starts = 1000000;
 
 struct BasinSettings {
   BasinModel model = BasinModel::exact;
@@ -51,8 +57,13 @@ struct Basin {
   std::vector<BasinCell> cells;        // θ-major: cells[i * pushes.size() + j]
 };
 
+// "10000 x 10000 values give 1e+08 starts, more than the limit of 1000000: ..." (of the theta
+// and push grids) when the grid has more than max_basin_starts; nothing when it has not.
+std::optional<std::string> basin_grid_problem(std::size_t thetas, std::size_t pushes);
+
 // Throws std::runtime_error when the walker as it is has no orbit to measure the basin of (it
-// falls, or Newton fails from its walk), std::invalid_argument for an empty grid.
+// falls, or Newton fails from its walk), std::invalid_argument for an empty grid or one that
+// basin_grid_problem refuses.
 Basin measure_basin(const Walker& walker, const BasinSettings& settings);
 
 }  // namespace pdw::evolve

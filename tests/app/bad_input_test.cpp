@@ -63,11 +63,30 @@ TEST(BadInput, EvolveFlagsGetTheirConfigKeysRanges) {
 TEST(BadInput, RenderTakesNoZeroOrNanForItsDefault) {
   const pdw_test::TestFolder out;
   const std::string render = "render " + walker + " --out " + (out / "gait.mp4").string() + " --size 64x64";
-  const std::string seconds = ": expected a number in [0.001, 1e+06] (time units)";
+  const std::string seconds = ": expected a number in [0.001, 600] (time units)";
   expect_refused(render + " --seconds 0", "--seconds = 0" + seconds);  // was 10 time units
   expect_refused(render + " --seconds nan", "--seconds = nan" + seconds);
   expect_refused(render + " --steps 0", "--steps = 0: expected a whole number in [1, 10000000] (steps)");
   expect_refused(render + " --fps 1e308", "render setting fps = 1e+308: expected in (0, 1000]");  // 309 digits
+  EXPECT_TRUE(fs::is_empty(out.path()));
+}
+
+// Flags that each pass but ask for unbounded memory (issue 26, probe 6: 1e8 basin starts took
+// 7.3 GB and growing, --tiles 100000 bad_alloc, --tiles -1 refused with exit 1 only after the
+// simulation, 8192x8192 at MSAA 4 5.6 GB for 3 frames, --seconds 1e6 a scene per frame for 3e7
+// frames): each refused at once with exit 2, before anything is simulated or written.
+TEST(BadInput, FlagsThatTogetherAskForUnboundedMemoryAreRefusedBeforeAnyWork) {
+  const pdw_test::TestFolder out;
+  expect_refused("basin " + walker + " --theta 0.2:0.3:n10000 --push 0.1:0.2:n10000 --out " + (out / "basin").string(),
+                 "theta x push: 10000 x 10000 values give 1e+08 starts, more than the limit of 1000000: use a larger STEP or a shorter range");
+  const std::string render = "render " + walker + " --out " + (out / "gait.mp4").string() + " --size 64x64";
+  const std::string strip = render + " --filmstrip " + (out / "f.png").string();
+  expect_refused(strip + " --tiles -1", "--tiles = -1: expected a whole number in [2, 64]");
+  expect_refused(strip + " --tiles 100000", "--tiles = 100000: expected a whole number in [2, 64]");
+  expect_refused(render + " --seconds 1e6", "--seconds = 1e6: expected a number in [0.001, 600] (time units)");
+  expect_refused("render " + walker + " --out " + (out / "gait.mp4").string() + " --size 8192x8192 --msaa 4",
+                 "render setting width x height = 8192x8192 (msaa_samples 4, queue_frames 4): expected a render within the "
+                 "memory limit of 2.15 GB, but it needs about 6.09 GB: use a smaller size or fewer samples");
   EXPECT_TRUE(fs::is_empty(out.path()));
 }
 

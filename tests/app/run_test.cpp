@@ -55,7 +55,7 @@ TEST(PdwRun, EveryFlagIsCheckedBeforeTheFirstStage) {
            {"--size 320", "--size = 320: expected WIDTHxHEIGHT"},
            {"--steps 0", "--steps = 0: expected a whole number in [1, 10000000] (steps)"},
            {"--analyse-steps 2.5", "--analyse-steps = 2.5: expected a whole number"},
-           {"--video-seconds nan", "--video-seconds = nan: expected a number in [0.001, 1e+06] (time units)"}}) {
+           {"--video-seconds nan", "--video-seconds = nan: expected a number in [0.001, 600] (time units)"}}) {
     const auto r = pdw_test::pdw(run + " " + flags);
     EXPECT_EQ(r.code, 2) << flags << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << flags << "\n" << r.output;

@@ -56,6 +56,23 @@ TEST(BasinCommand, NoOrbitInTheWalkersOwnWalkIsUnsuccessful) {
                                   "slope0.05-push.json: no orbit found from the walker's own walk (not periodic)"));
 }
 
+// A grid of more starts than measure_basin may hold is refused before the walker file is read.
+TEST(BasinCommand, AGridOfTooManyStartsIsRefusedBeforeAnyWork) {
+  BasinRequest r = small_grid();
+  r.walker.file = "/nonexistent/walker.json";
+  r.theta = "0.2:0.3:n10000";
+  r.push = "0.1:0.2:n101";
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { basin(r); }, "pdw basin: theta x push: 10000 x 101 values give 1.01e+06 starts, "
+                                                        "more than the limit of 1000000"));
+  r.push = "0.1:0.2:n100";  // 1e6 starts: the grid passes, and the walker file is read next
+  try {
+    basin(r);
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("walker file '/nonexistent/walker.json'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BasinCommand, AGridThatDoesNotParseIsRefusedNamingItsFlag) {
   BasinRequest r = small_grid();
   r.theta = "1:0:1";

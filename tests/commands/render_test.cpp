@@ -96,6 +96,37 @@ TEST(RenderCommand, AFramesFolderAnotherProcessWritesIsRefusedNamingItsPid) {
   EXPECT_FALSE(std::filesystem::exists(dir / "gait.mp4"));
 }
 
+// What would take unbounded memory is refused before the walker file is read (issue 26, probe 6),
+// and a job by steps that the longest video does not hold fails before anything is drawn
+// (probe 7: --steps 5000 stopped at 600 time units after 129 steps, exit 0).
+TEST(RenderCommand, JobsBeyondTheirBoundsAreRefusedBeforeTheWorkTheyWouldTake) {
+  const pdw_test::TestFolder dir("pdw-commands-render-bounds");
+  RenderRequest r = clip(dir / "gait.mp4");
+  r.walker.file = "/nonexistent/walker.json";
+  r.job.filmstrip = (dir / "f.png").string();
+  for (int tiles : {-1, 1, 65, 100000}) {
+    r.job.tiles = tiles;
+    EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "filmstrip tiles = " + std::to_string(tiles) + ": expected a whole number in [2, 64]"));
+  }
+  r.job.tiles = 8;
+  r.job.seconds = 600.5;
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "video seconds = 600.5: expected at most 600 time units"));
+  r.job.seconds = 0.5;
+  r.size = "8192x8192";
+  r.job.render.msaa_samples = 4;
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "but it needs about 6.09 GB"));
+  r.job.render.msaa_samples = 0;
+  r.size = "4096x4096";  // 1.2 GB: within the limit, so the walker file is what fails
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "/nonexistent/walker.json"));
+
+  RenderRequest steps = clip(dir / "cg.mp4");
+  steps.walker.file = pdw_test::walkers + "compass-gait.json";
+  steps.job.steps = 100000;
+  EXPECT_TRUE(pdw_test::FailsWith([&] { render_walker(steps); }, pdw::commands::Failure::Kind::unsuccessful,
+                                  "video steps = 100000: the walker took "));
+  EXPECT_FALSE(std::filesystem::exists(dir / "cg.mp4"));
+}
+
 TEST(RenderCommand, SizeCameraAndSettingsAreCheckedBeforeTheWalkerIsRead) {
   RenderRequest r = clip("/nonexistent-folder/gait.mp4");
   r.walker.file = "/nonexistent/walker.json";

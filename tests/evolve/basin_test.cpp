@@ -51,6 +51,17 @@ TEST(Basin, NoOrbitOrAnEmptyGridIsAnError) {
   EXPECT_THROW(measure_basin(shipped("counterexamples/paper-table1"), s), std::runtime_error);  // falls after 2 steps
   s.pushes.clear();
   EXPECT_THROW(measure_basin(shipped("slope0.05-push"), s), std::invalid_argument);
+  // More starts than max_basin_starts: refused before the orbit is looked for (issue 26, probe 6).
+  s.thetas.assign(1001, 0.3);
+  s.pushes.assign(1000, 0.0);
+  try {
+    measure_basin(shipped("slope0.05-push"), s);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "basin: theta x push: 1001 x 1000 values give 1.001e+06 starts, more than the limit of "
+                                     "1000000: use a larger STEP or a shorter range");
+  }
+  EXPECT_FALSE(basin_grid_problem(1000, 1000));
 }
 
 }  // namespace
