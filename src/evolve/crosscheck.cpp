@@ -122,8 +122,10 @@ void validate(const CrosscheckSettings& s) {
   if (s.dts.empty()) throw std::invalid_argument("crosscheck: no time step given (expected at least one dt > 0)");
   for (std::size_t i = 0; i < s.dts.size(); ++i) {
     const double dt = s.dts[i];
-    if (!(std::isfinite(dt) && dt > 0))
-      throw std::invalid_argument("crosscheck: time step " + shortest_text(dt).value_or(exact_text(dt)) + " is not a finite number > 0");
+    // The range of every dt pdw takes (sim.dt's): 1e-9 ran for minutes, 0.5 pulled a joint apart.
+    if (!(std::isfinite(dt) && dt >= min_dt && dt <= max_dt))
+      throw std::invalid_argument("crosscheck: time step " + shortest_text(dt).value_or(exact_text(dt)) + ": expected a number in [" +
+                                  message_text(min_dt) + ", " + message_text(max_dt) + "] (time units), the range of sim.dt");
     for (std::size_t j = 0; j < i; ++j)
       if (s.dts[j] == dt) throw std::invalid_argument("crosscheck: time step " + shortest_text(dt).value_or(exact_text(dt)) + " is given twice");
   }

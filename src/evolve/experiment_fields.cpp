@@ -114,7 +114,7 @@ std::vector<ConfigField> make_config_fields() {
                  c.problem.fitness = std::get<std::string>(v) == "stability" ? FitnessMode::stability : FitnessMode::paper;
                }});
   // [sim]
-  f.push_back(number<C>("sim.dt", [](auto& c) -> auto& { return c.problem.sim.dt; }, 1e-6, 0.1, 0.005, "time units",
+  f.push_back(number<C>("sim.dt", [](auto& c) -> auto& { return c.problem.sim.dt; }, min_dt, max_dt, 0.005, "time units",
                         "integration step of GA evaluations; winners are re-checked at robustness.second_dt"));
   f.push_back(boolean<C>("sim.locate_impacts", [](auto& c) -> auto& { return c.problem.sim.locate_impacts; }, true,
                          "bisect steps so impacts start at ~zero penetration (docs/model.md)"));
@@ -195,7 +195,7 @@ std::vector<ConfigField> make_config_fields() {
                         0.001, "", "variants with every gene x (1 +- this)"));
   f.push_back(number<C>("robustness.slope_tolerance", [](auto& c) -> auto& { return c.robustness.slope_tolerance; }, 0, 0.5,
                         0.0001, "rad", "variants with the slope +- this"));
-  f.push_back(number<C>("robustness.second_dt", [](auto& c) -> auto& { return c.robustness.second_dt; }, 1e-6, 0.1, 0.001,
+  f.push_back(number<C>("robustness.second_dt", [](auto& c) -> auto& { return c.robustness.second_dt; }, min_dt, max_dt, 0.001,
                         "time units", "a variant at this integration step"));
   f.push_back(integer<C>("robustness.candidates", [](auto& c) -> auto& { return c.robustness_candidates; }, 1, 1000, 5, "",
                          "the best this many distinct genomes are checked, fittest first"));

@@ -21,7 +21,7 @@ struct Schedule {
   }
 };
 
-void require(bool ok, const char* name, double value, const char* expected) {
+void require(bool ok, const char* name, double value, const std::string& expected) {
   if (ok) return;
   throw std::invalid_argument(std::string("simulation settings: ") + name + " = " + message_text(value) +
                               ", expected " + expected);
@@ -37,6 +37,11 @@ void validate(const SimSettings& s) {
           "a finite number >= 0 (0 = unbounded friction)");
   require(s.max_steps >= 0, "max_steps", s.max_steps, "a whole number >= 0 (0 = no limit)");
   require(finite_at_least(s.sample_interval, 0), "sample_interval", s.sample_interval, "a finite number >= 0 (0 = none)");
+  const double steps = std::round(s.sample_interval / s.dt);
+  require(s.sample_interval == 0 || (steps >= 1 && std::abs(s.sample_interval - steps * s.dt) <= 1e-9 * s.sample_interval),
+          "sample_interval", s.sample_interval,
+          "0 (none) or a whole number of time steps dt = " + message_text(s.dt) + " (rows are taken on integration steps), e.g. " +
+              message_text(std::max(1.0, steps) * s.dt));
   require(finite_at_least(s.scene_interval, 0), "scene_interval", s.scene_interval, "a finite number >= 0 (0 = none)");
   require(finite_at_least(s.stall_time, 0), "stall_time", s.stall_time, "a finite number >= 0");
   require(std::isfinite(s.fall_fraction), "fall_fraction", s.fall_fraction, "a finite number");

@@ -47,6 +47,11 @@ TEST(BadInput, NonFiniteAndOutOfRangeSimulationFlags) {
   expect_refused("simulate " + walker + " --seconds nan", "--seconds = nan: expected a number in [0, 1e+07] (time units)");  // hung
   expect_refused("simulate " + walker + " --sample-interval nan --out " + pdw_test::TestFolder().path().string(),
                  "--sample-interval = nan: expected a number in [1e-06, 1e+06] (time units)");  // wrote 4 MB for 3 steps
+  // Rows on integration steps (issue 26, probe 7): 1e-6 wrote rows 0.001 apart and recorded 1e-06.
+  for (const char* interval : {"1e-6", "0.0015"})
+    expect_refused("simulate " + walker + " --sample-interval " + interval + " --out " + pdw_test::TestFolder().path().string(),
+                   "sample_interval = " + std::string(interval == std::string("1e-6") ? "1e-06" : interval) +
+                       ", expected 0 (none) or a whole number of time steps dt = 0.001");
   expect_refused("simulate " + walker + " --steps abc", "--steps = abc: expected a whole number in [0, 10000000] (steps)");
 }
 

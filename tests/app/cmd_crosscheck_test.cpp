@@ -26,9 +26,12 @@ TEST(CmdCrosscheck, AMechanismFileIsRefusedNamingTheFile) {
 TEST(CmdCrosscheck, BadTimeStepsAndFrictionAreRefused) {
   CommandRun r = pdw("crosscheck " + walkers + "slope0.05-push.json --dts 0.001,0");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--dts: crosscheck: time step 0 is not a finite number > 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--dts: crosscheck: time step 0: expected a number in [1e-06, 0.1] (time units), the range of sim.dt"), std::string::npos) << r.output;
   // Said once, after pdw's own prefix (it was "pdw: pdw crosscheck: --dts: ...").
   EXPECT_NE(r.output.find("pdw: --dts: crosscheck: time step 0"), std::string::npos) << r.output;
+  r = pdw("crosscheck " + walkers + "slope0.05-push.json --dts 0.5");  // was accepted: "a joint pulled apart"
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("pdw: --dts: crosscheck: time step 0.5: expected a number in [1e-06, 0.1] (time units), the range of sim.dt"), std::string::npos) << r.output;
   r = pdw("crosscheck " + walkers + "slope0.05-push.json --dts 0.001,0.001");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("time step 0.001 is given twice"), std::string::npos) << r.output;

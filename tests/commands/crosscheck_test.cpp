@@ -55,7 +55,7 @@ TEST(CrosscheckCommand, BadTimeStepsAreRefusedNamingDts) {
   CrosscheckRequest r;
   r.walkers = {pdw_test::walkers + "slope0.05-push.json"};
   r.settings.dts = {0.001, 0.0};
-  EXPECT_TRUE(pdw_test::IsBadRequest([&] { crosscheck(r); }, "dts: crosscheck: time step 0 is not a finite number > 0"));
+  EXPECT_TRUE(pdw_test::IsBadRequest([&] { crosscheck(r); }, "dts: crosscheck: time step 0: expected a number in [1e-06, 0.1] (time units), the range of sim.dt"));
   r.settings.dts = {0.001, 0.001};
   EXPECT_TRUE(pdw_test::IsBadRequest([&] { crosscheck(r); }, "time step 0.001 is given twice"));
 }

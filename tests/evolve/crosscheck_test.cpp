@@ -53,9 +53,17 @@ TEST(Crosscheck, BadSettingsAreRefusedNamingThem) {
   s.dts = {};
   expect_refused(s, "no time step");
   s.dts = {0.001, -0.25};
-  expect_refused(s, "time step -0.25 is not a finite number > 0");
+  expect_refused(s, "time step -0.25: expected a number in [1e-06, 0.1] (time units), the range of sim.dt");
   s.dts = {0.001, std::nan("")};
-  expect_refused(s, "time step nan is not a finite number > 0");
+  expect_refused(s, "time step nan: expected a number in [1e-06, 0.1] (time units), the range of sim.dt");
+  // sim.dt's range, as pdw simulate --dt has it (issue 26, probe 7): 1e-9 ran past 30 s, 0.5
+  // was accepted and pulled a joint apart.
+  s.dts = {0.5, 0.001};
+  expect_refused(s, "time step 0.5: expected a number in [1e-06, 0.1] (time units), the range of sim.dt");
+  s.dts = {0.001, 1e-9};
+  expect_refused(s, "time step 1e-09: expected a number in [1e-06, 0.1] (time units), the range of sim.dt");
+  s.dts = {max_dt, min_dt};
+  EXPECT_NO_THROW(validate(s));
   s.dts = {0.001, 0.001};
   expect_refused(s, "time step 0.001 is given twice");
   s = default_crosscheck_settings();

@@ -46,6 +46,25 @@ TEST(SimSettings, NonFiniteOrNegativeValuesAreRefusedByName) {
   EXPECT_EQ(refusal([](SimSettings& s) { s.fall_fraction = nan; }), "simulation settings: fall_fraction = nan, expected a finite number");
 }
 
+// Rows a reader takes to be sample_interval apart (issue 26, probe 7): 1e-6 at dt 0.001 gave
+// rows 0.001 apart while the summary recorded 1e-06, 0.0015 gaps of 0.001 and 0.002.
+TEST(SimSettings, ASampleIntervalThatIsNoWholeNumberOfStepsIsRefused) {
+  EXPECT_EQ(refusal([](SimSettings& s) { s.sample_interval = 1e-6; }),
+            "simulation settings: sample_interval = 1e-06, expected 0 (none) or a whole number of time steps dt = 0.001 "
+            "(rows are taken on integration steps), e.g. 0.001");
+  EXPECT_EQ(refusal([](SimSettings& s) { s.sample_interval = 0.0015; }),
+            "simulation settings: sample_interval = 0.0015, expected 0 (none) or a whole number of time steps dt = 0.001 "
+            "(rows are taken on integration steps), e.g. 0.002");
+  SimSettings s;
+  for (double interval : {0.001, 0.002, 0.01, 0.02, 0.3}) {
+    s.sample_interval = interval;
+    EXPECT_NO_THROW(validate(s)) << interval;
+  }
+  s.dt = 0.0003;
+  s.sample_interval = 0.0099;  // 33 steps, as rounding leaves it
+  EXPECT_NO_THROW(validate(s));
+}
+
 TEST(SimSettings, HugeValuesPrintShortly) {
   EXPECT_EQ(refusal([](SimSettings& s) { s.dt = -1e308; }), "simulation settings: dt = -1e+308, expected a finite number > 0");
 }
