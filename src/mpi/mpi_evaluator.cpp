@@ -6,12 +6,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/number_text.hpp"
 #include "core/version.hpp"
 #include "mpi/local_evaluation.hpp"
 #include "mpi/messages.hpp"
 
 namespace pdw::mpi {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 std::atomic<std::uint32_t> next_problem_id{1};
 
@@ -27,15 +30,29 @@ std::atomic<std::uint32_t> next_problem_id{1};
 }  // namespace
 
 MpiEvaluator::MpiEvaluator(const ga::Problem& problem, std::string problem_bytes, const MpiSession& session, Options options)
-    : Evaluator(problem), session_(session), id_(next_problem_id++), per_rank_(static_cast<std::size_t>(session.size()), 0) {
+    : Evaluator(problem), session_(session), id_(next_problem_id++), per_rank_(static_cast<std::size_t>(session.size()), 0),
+      options_(std::move(options)) {
   if (session.rank() != master_rank) throw std::logic_error("MpiEvaluator: only rank 0 hands out evaluations");
   if (!options.master_evaluates && session.size() < 2)
     throw std::runtime_error("MPI: a dedicated master needs at least one more rank to evaluate (mpirun -n 2 or more)");
   const std::string setup = encode(Setup{pdw::version, id_, std::move(problem_bytes)});
   for (int r = 1; r < session.size(); ++r) send(r, Tag::setup, setup);
   std::string first_error;
+  std::vector<bool> replied(static_cast<std::size_t>(session.size()), false);
+  const auto asked = Clock::now();
   for (int replies = 1; replies < session.size(); ++replies) {
-    const Message m = receive(any_source);
+    Message m;
+    for (const Pacing pacing;;) {
+      if (auto reply = try_receive(any_source)) {
+        m = std::move(*reply);
+        break;
+      }
+      if (Clock::now() - asked > options_.rank_timeout)
+        for (int r = 1; r < session.size(); ++r)
+          if (!replied[static_cast<std::size_t>(r)]) timed_out(r, "the setup of a problem", Clock::now() - asked);
+      if (const auto pause = pacing.pause(); pause.count() > 0) std::this_thread::sleep_for(pause);
+    }
+    replied[static_cast<std::size_t>(m.source)] = true;
     if (m.tag == Tag::failure) {
       if (first_error.empty()) first_error = m.bytes;
       continue;
@@ -54,6 +71,13 @@ MpiEvaluator::MpiEvaluator(const ga::Problem& problem, std::string problem_bytes
     drop_on_workers();
     throw std::runtime_error(first_error);
   }
+}
+
+void MpiEvaluator::timed_out(int rank, const std::string& what, std::chrono::duration<double> waited) const {
+  session_.end_by_abort();
+  throw RankTimeout("MPI rank " + std::to_string(rank) + " has not answered " + what + " in " + significant_text(waited.count(), 3) +
+                    " s (the rank timeout is " + significant_text(options_.rank_timeout.count(), 6) +
+                    " s): it is stopped, hung or far too slow, so the job ends" + options_.on_timeout);
 }
 
 MpiEvaluator::~MpiEvaluator() {
@@ -75,11 +99,19 @@ void MpiEvaluator::run(std::span<const std::vector<double>* const> genomes, cons
   std::size_t outstanding = 0;     // jobs handed out whose results are not in
   // The job each worker rank holds (a rank holds at most one: work goes to ranks as they free up).
   std::vector<std::optional<std::size_t>> held(per_rank_.size());
+  std::vector<Clock::time_point> since(per_rank_.size());  // when each rank was handed its job
   const auto hand_to_worker = [&](int rank) {
     const std::size_t j = order[next++];
     send(rank, Tag::job, encode_job(id_, j, context, *genomes[j]));
     held[static_cast<std::size_t>(rank)] = j;
+    since[static_cast<std::size_t>(rank)] = Clock::now();
     ++outstanding;
+  };
+  const auto check_timeouts = [&] {
+    const auto now = Clock::now();
+    for (std::size_t r = 1; r < held.size(); ++r)
+      if (held[r] && now - since[r] > options_.rank_timeout)
+        timed_out(int(r), "job " + std::to_string(*held[r]) + " of its batch", now - since[r]);
   };
   const auto hand_to_self = [&] {
     const std::size_t j = order[next++];
@@ -106,6 +138,7 @@ void MpiEvaluator::run(std::span<const std::vector<double>* const> genomes, cons
       pacing.something_happened();
       if (next < order.size()) hand_to_worker(m->source);
     }
+    check_timeouts();
     const auto pause = pacing.pause();
     if (local_ && !local_->idle()) {
       // A pause here ends at once when the local job finishes.

@@ -7,11 +7,17 @@
 // The workers build the problem from `problem_bytes` (their ProblemFactory, worker.hpp), so those
 // bytes must describe the very problem given here; results are then bit-identical to any other
 // Evaluator's, whatever the rank count.  A worker's failure becomes std::runtime_error naming the
-// rank.  (A rank that dies is the MPI runtime's to report: Open MPI ends the whole job.)
+// rank.  (A rank that dies is the MPI runtime's to report: Open MPI ends the whole job.)  A rank
+// that is alive but does not answer (stopped, hung, swapped out) would keep rank 0 polling
+// forever: one that holds a job, or owes its setup reply, for longer than Options::rank_timeout
+// is RankTimeout, naming the rank, and the session ends by MPI_Abort (MPI_Finalize would wait
+// for that rank too).
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,10 +28,25 @@ namespace pdw::mpi {
 
 class LocalEvaluation;
 
+// How long a worker rank may take over one evaluation or its setup before the job is ended: far
+// beyond any walker's evaluation (milliseconds; the slowest seen under load took seconds).
+inline constexpr std::chrono::seconds default_rank_timeout{300};
+
+struct RankTimeout : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class MpiEvaluator final : public ga::Evaluator {
  public:
   struct Options {
     bool master_evaluates = true;  // false: rank 0 only hands out work (a dedicated master)
+    std::chrono::duration<double> rank_timeout = default_rank_timeout;
+    std::string on_timeout;        // said after a RankTimeout's message (where the checkpoint is)
+    static Options dedicated() {
+      Options o;
+      o.master_evaluates = false;
+      return o;
+    }
   };
 
   // Sends the problem to every worker rank and returns once each has built and prepared it;
@@ -45,11 +66,14 @@ class MpiEvaluator final : public ga::Evaluator {
 
  private:
   void drop_on_workers();
+  // Throws RankTimeout for `rank`, which has not answered `what` in `waited`.
+  [[noreturn]] void timed_out(int rank, const std::string& what, std::chrono::duration<double> waited) const;
 
   const MpiSession& session_;
   std::uint32_t id_;
   std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master
   std::vector<std::uint64_t> per_rank_;
+  Options options_;
 };
 
 }  // namespace pdw::mpi

@@ -30,7 +30,10 @@ MpiSession::MpiSession(int& argc, char**& argv) {
   check(MPI_Comm_size(MPI_COMM_WORLD, &size_), "MPI_Comm_size");
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  if (abort_) MPI_Abort(MPI_COMM_WORLD, 1);
+  MPI_Finalize();
+}
 
 std::string MpiSession::processor_name() const {
   char name[MPI_MAX_PROCESSOR_NAME];

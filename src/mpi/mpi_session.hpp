@@ -18,6 +18,10 @@ class MpiSession {
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 
+  // Ends the session by MPI_Abort instead of MPI_Finalize, which waits for every rank: for a
+  // rank that does not answer (mpi::RankTimeout).  mpirun then ends the other ranks.
+  void end_by_abort() const { abort_ = true; }
+
   int rank() const { return rank_; }
   int size() const { return size_; }
   std::string processor_name() const;
@@ -29,6 +33,7 @@ class MpiSession {
  private:
   int rank_ = 0;
   int size_ = 1;
+  mutable bool abort_ = false;
 };
 
 // Throws std::runtime_error "MPI: WHAT failed: <MPI's error string>" unless `code` is MPI_SUCCESS.

@@ -123,7 +123,7 @@ TEST(MpiEvaluator, BothRanksEvaluateAndEveryJobIsCounted) {
 
 TEST(MpiEvaluator, ADedicatedMasterLeavesEveryJobToTheOtherRanks) {
   WhoEvaluates problem;
-  MpiEvaluator mpi(problem, "who", *session, MpiEvaluator::Options{false});
+  MpiEvaluator mpi(problem, "who", *session, MpiEvaluator::Options::dedicated());
   const auto out = evaluate(mpi, random_batch(12, 1, 4));
   for (const auto& e : out) EXPECT_EQ(e.metrics[0], 1.0);
   EXPECT_EQ(mpi.evaluations_per_rank()[0], 0u);

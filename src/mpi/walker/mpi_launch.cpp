@@ -1,6 +1,8 @@
 #include "mpi/walker/mpi_launch.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
@@ -38,17 +40,34 @@ extern "C" void note_termination(int signal) {
 
 Message::NameOf note_names = [](const std::string& field) { return field; };
 
+// Where the run stands when its job ends early.
+Message checkpoint_note(const std::filesystem::path& out, int ranks) {
+  return out.string() + " holds the checkpoint of the last completed generation: continue with the same command and " +
+         field("resume") + ", on any number of ranks (" + std::to_string(ranks) + " now)";
+}
+
 void note_checkpoint_on_termination(const std::filesystem::path& out, int ranks) {
-  const Message message = "pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); " + out.string() +
-                          " holds the checkpoint of the last completed generation: continue with the same command "
-                          "and " + field("resume") + ", on any number of ranks (" + std::to_string(ranks) + " now)\n";
-  const std::string note = message.text(note_names);
+  const std::string note =
+      ("pdw: the MPI job is being ended (a rank died, or mpirun was interrupted); " + checkpoint_note(out, ranks) + "\n").text(note_names);
   termination_note_length = std::min(note.size(), sizeof termination_note);
   std::memcpy(termination_note, note.data(), termination_note_length);
   std::signal(SIGTERM, note_termination);
 }
 
 MpiSession* session = nullptr;  // the process's MPI session, while MpiLaunch has one
+
+// PDW_MPI_RANK_TIMEOUT: seconds a worker rank may hold one evaluation (docs/mpi.md).
+std::chrono::duration<double> rank_timeout() {
+  const char* text = std::getenv("PDW_MPI_RANK_TIMEOUT");
+  if (!text) return default_rank_timeout;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(seconds >= 0.1 && seconds <= 1e6))
+    throw std::runtime_error("PDW_MPI_RANK_TIMEOUT = '" + std::string(text) +
+                             "': expected a number of seconds in [0.1, 1000000] (default " +
+                             std::to_string(default_rank_timeout.count()) + ")");
+  return std::chrono::duration<double>(seconds);
+}
 
 }  // namespace
 
@@ -99,6 +118,8 @@ evolve::EvaluatorFactory mpi_evaluators(std::size_t population, const std::files
       throw std::runtime_error("PDW_MPI_MASTER = '" + m + "': expected 'evaluates' (the default) or 'dedicated'");
     options.master_evaluates = m == "evaluates";
   }
+  options.rank_timeout = rank_timeout();
+  options.on_timeout = ("; " + checkpoint_note(out, session->size())).text(note_names);
   note_checkpoint_on_termination(out, session->size());
   return [options](const evolve::WalkerProblem& problem, std::size_t) -> std::unique_ptr<ga::Evaluator> {
     return std::make_unique<MpiEvaluator>(problem, io::walker_problem_bytes(problem.settings()), *session, options);

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   const int batches = 20, per_batch = 500;
   double per_job = 0.0;
   {
-    pdw::mpi::MpiEvaluator evaluator(problem, "instant", session, pdw::mpi::MpiEvaluator::Options{false});
+    pdw::mpi::MpiEvaluator evaluator(problem, "instant", session, pdw::mpi::MpiEvaluator::Options::dedicated());
     std::vector<const std::vector<double>*> pointers(per_batch, &genes);
     std::vector<pdw::ga::Evaluation> out(per_batch);
     const auto t0 = Clock::now();
