@@ -145,7 +145,7 @@ RunResult run(const RunRequest& r, const RunProgress& p) {
   }
   for (const auto& f : result.figure_failures) say(p.note, "figure failed: " + f);
   say_stage(p, 6, "write report.md and report.html");
-  results.made.insert(results.made.end(), {file::report_md, file::report_html, file::manifest_json});
+  results.made.insert(results.made.end(), {file::report_md, file::report_html, io::run_manifest_json});
   io::write_run_report(results, r.out);
   io::write_run_manifest(r.out, results.made);
   result.verdict_line = io::summarise_run(results).verdict_line();

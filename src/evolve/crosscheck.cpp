@@ -8,6 +8,7 @@
 #include "analysis/floquet.hpp"
 #include "analysis/gait_analysis.hpp"
 #include "core/number_text.hpp"
+#include "sim/dt_range.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "evolve/walker_analysis.hpp"
 #include "evolve/walker_stride_map.hpp"

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "model/genes.hpp"
+#include "sim/dt_range.hpp"
 
 namespace pdw::evolve {
 namespace {

@@ -26,8 +26,6 @@ inline constexpr char gait_mp4[] = "gait.mp4";              // pdw run (read by 
 inline constexpr char filmstrip_png[] = "filmstrip.png";    // pdw run (read by its report)
 inline constexpr char report_md[] = "report.md";            // pdw run
 inline constexpr char report_html[] = "report.html";        // pdw run
-inline constexpr char manifest_json[] = "manifest.json";    // pdw run: what it made (io/run_outputs.hpp)
-inline constexpr char figures_dir[] = "figures";            // pdw plot, pdw run
 }  // namespace file
 
 // gait.json (io/gait_files.hpp).

@@ -22,22 +22,22 @@ std::vector<std::string> remove_earlier_outputs(const fs::path& dir) {
   };
   for (const char* name : {file::gait_json, file::return_map_csv, file::certificate_json, file::summary_json, file::trajectory_csv,
                            file::events_csv, file::sweep_json, file::sweep_csv, file::gait_mp4, file::filmstrip_png, file::report_md,
-                           file::report_html, file::manifest_json})
+                           file::report_html, run_manifest_json})
     remove(name);
   std::error_code ec;
   std::vector<fs::path> figures;
-  for (const auto& entry : fs::directory_iterator(dir / file::figures_dir, ec)) {
+  for (const auto& entry : fs::directory_iterator(dir / figures_folder, ec)) {
     const auto ext = entry.path().extension();
     if (ext == ".png" || ext == ".svg" || ext == ".gp" || ext == ".dat") figures.push_back(entry.path().filename());
   }
   std::sort(figures.begin(), figures.end());
-  for (const auto& f : figures) remove(fs::path(file::figures_dir) / f);
+  for (const auto& f : figures) remove(fs::path(figures_folder) / f);
   return removed;
 }
 
 void write_run_manifest(const fs::path& dir, const std::vector<std::string>& files) {
   const FolderLock lock(dir);
-  write_file_atomically(dir / schema::file::manifest_json, nlohmann::json{{"files", files}}.dump(2) + "\n");
+  write_file_atomically(dir / run_manifest_json, nlohmann::json{{"files", files}}.dump(2) + "\n");
 }
 
 }  // namespace pdw::io

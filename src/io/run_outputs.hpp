@@ -11,6 +11,9 @@
 
 namespace pdw::io {
 
+inline constexpr char run_manifest_json[] = "manifest.json";
+inline constexpr char figures_folder[] = "figures";  // pdw plot's, in the folder it plots
+
 // Removes from `dir` the files a run writes after evolving, and the other outputs its figures
 // would be drawn from, as earlier commands left them: gait.json, return_map.csv, certificate.json,
 // summary.json, trajectory.csv, events.csv, sweep.json, sweep.csv, gait.mp4, filmstrip.png,

@@ -37,6 +37,10 @@ void validate(const SimSettings& s) {
           "a finite number >= 0 (0 = unbounded friction)");
   require(s.max_steps >= 0, "max_steps", s.max_steps, "a whole number >= 0 (0 = no limit)");
   require(finite_at_least(s.sample_interval, 0), "sample_interval", s.sample_interval, "a finite number >= 0 (0 = none)");
+  // Samples are rows a reader takes to be sample_interval apart, and they are taken on integration
+  // steps: 1e-6 at dt 0.001 gave rows 0.001 apart (recorded as 1e-06), 0.0015 gaps of 0.001 and
+  // 0.002.  So the interval is a whole number of steps (a located impact still shifts the steps
+  // after it by a fraction of dt).
   const double steps = std::round(s.sample_interval / s.dt);
   require(s.sample_interval == 0 || (steps >= 1 && std::abs(s.sample_interval - steps * s.dt) <= 1e-9 * s.sample_interval),
           "sample_interval", s.sample_interval,

@@ -12,11 +12,6 @@
 
 namespace pdw {
 
-// The integration steps pdw takes, wherever dt is set (sim.dt, robustness.second_dt, --dt,
-// crosscheck's time steps): below 1e-6 a minute's walk is 6e7 steps, above 0.1 the joints pull
-// apart.  simulate() itself takes any dt > 0 (fault-injection tests need one ODE fails on).
-inline constexpr double min_dt = 1e-6, max_dt = 0.1;
-
 struct SimSettings {
   double dt = 0.001;             // integration step (time units of the paper)
   double max_time = 60.0;        // stop after this much simulated time (0 = no limit)
@@ -44,10 +39,7 @@ struct SimSettings {
   double min_step_fraction = 0.1;  // a heel strike counts when the foot lands this many leg lengths ahead
   bool box_contact_is_fall = false;  // a thigh or shank box touching the ground counts as a fall
   // Recording (all off for the GA): samples every `sample_interval` (0 = none), scene snapshots
-  // every `scene_interval` (0 = none), each on the first integration step at or after a multiple
-  // of the interval.  Samples are rows a reader takes to be `sample_interval` apart, so it must be
-  // a whole number of steps dt: 1e-6 at dt 0.001 gave rows 0.001 apart, 0.0015 gaps of 0.001 and
-  // 0.002 (a located impact still shifts the steps after it by a fraction of dt).
+  // every `scene_interval` (0 = none), both on exact multiples of the interval.
   double sample_interval = 0.0;
   double scene_interval = 0.0;
   // Also a sample at each Poincare section (just after a heel strike's impact, where the stride
@@ -98,8 +90,7 @@ struct SimResult {
 };
 
 // Throws std::invalid_argument naming the first setting that no simulation can run with: a dt
-// that is not a finite number > 0, a negative or non-finite time, interval or limit, or a
-// sample_interval that is not a whole number of steps dt.  (A NaN
+// that is not a finite number > 0, a negative or non-finite time, interval or limit.  (A NaN
 // max_time used to mean "no limit", a NaN sample_interval "every step".)  WalkerSim checks it.
 void validate(const SimSettings& settings);
 

@@ -83,7 +83,7 @@ TEST(BadInput, RenderTakesNoZeroOrNanForItsDefault) {
 TEST(BadInput, FlagsThatTogetherAskForUnboundedMemoryAreRefusedBeforeAnyWork) {
   const pdw_test::TestFolder out;
   expect_refused("basin " + walker + " --theta 0.2:0.3:n10000 --push 0.1:0.2:n10000 --out " + (out / "basin").string(),
-                 "theta x push: 10000 x 10000 values give 1e+08 starts, more than the limit of 1000000: use a larger STEP or a shorter range");
+                 "--theta x --push: 10000 x 10000 values give 1e+08 starts, more than the limit of 1000000: use a larger STEP or a shorter range");
   const std::string render = "render " + walker + " --out " + (out / "gait.mp4").string() + " --size 64x64";
   const std::string strip = render + " --filmstrip " + (out / "f.png").string();
   expect_refused(strip + " --tiles -1", "--tiles = -1: expected a whole number in [2, 64]");

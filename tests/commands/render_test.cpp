@@ -106,11 +106,11 @@ TEST(RenderCommand, JobsBeyondTheirBoundsAreRefusedBeforeTheWorkTheyWouldTake) {
   r.job.filmstrip = (dir / "f.png").string();
   for (int tiles : {-1, 1, 65, 100000}) {
     r.job.tiles = tiles;
-    EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "filmstrip tiles = " + std::to_string(tiles) + ": expected a whole number in [2, 64]"));
+    EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "tiles = " + std::to_string(tiles) + ": expected a whole number of filmstrip tiles in [2, 64]"));
   }
   r.job.tiles = 8;
   r.job.seconds = 600.5;
-  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "video seconds = 600.5: expected at most 600 time units"));
+  EXPECT_TRUE(IsBadRequest([&] { render_walker(r); }, "seconds = 600.5: expected at most 600 time units"));
   r.job.seconds = 0.5;
   r.size = "8192x8192";
   r.job.render.msaa_samples = 4;
@@ -123,7 +123,7 @@ TEST(RenderCommand, JobsBeyondTheirBoundsAreRefusedBeforeTheWorkTheyWouldTake) {
   steps.walker.file = pdw_test::walkers + "compass-gait.json";
   steps.job.steps = 100000;
   EXPECT_TRUE(pdw_test::FailsWith([&] { render_walker(steps); }, pdw::commands::Failure::Kind::unsuccessful,
-                                  "video steps = 100000: the walker took "));
+                                  "steps = 100000: the walker took "));
   EXPECT_FALSE(std::filesystem::exists(dir / "cg.mp4"));
 }
 

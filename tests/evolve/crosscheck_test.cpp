@@ -11,6 +11,7 @@
 #include "evolve/walker_stride_map.hpp"
 #include "io/walker_file.hpp"
 #include "kneed/from_genes.hpp"
+#include "sim/dt_range.hpp"
 
 namespace pdw::evolve {
 namespace {

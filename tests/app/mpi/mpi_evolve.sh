@@ -2,12 +2,7 @@
 # `mpirun -n 2 pdw evolve` against one process on the same config and seed: every file but the wall
 # times byte for byte; --resume across rank counts; a killed rank; more ranks than individuals.
 #   mpi_evolve.sh PDW SOURCE WORK MPIRUN...
-set -euo pipefail
-pdw=$1 source=$2 work=$3 && shift 3
-mpirun=("$@")
-tiny=$source/tests/app/tiny.toml
-rm -rf "$work" && mkdir -p "$work"
-fail() { echo "FAILED: $*" >&2; exit 1; }
+source "$(dirname "$0")/mpi_test_support.sh" "$@"
 
 # Every file two run folders hold, compared byte for byte (timing.csv holds wall times).
 same_files() {
@@ -51,14 +46,7 @@ long=(--config "$tiny" --population 8 --generations 40)
 "$pdw" evolve "${long[@]}" --out "$work/uninterrupted" > /dev/null 2>> "$work/stderr.txt"
 "${mpirun[@]}" -n 2 "$pdw" evolve "${long[@]}" --out "$work/killed" > /dev/null 2> "$work/killed.txt" &
 launcher=$!
-rank1=""
-for _ in $(seq 600); do  # up to 30 s for rank 1 to exist and generation 2 to be saved
-  for p in $(pgrep -P "$launcher" 2> /dev/null); do
-    tr '\0' '\n' < "/proc/$p/environ" 2> /dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
-  done
-  [[ -n $rank1 && -f $work/killed/evolution.csv ]] && (($(wc -l < "$work/killed/evolution.csv") > 3)) && break
-  sleep 0.05
-done
+rank1=$(rank_of_run "$launcher" "$work/killed")
 [[ -n $rank1 ]] || fail "rank 1 of the run to kill was not found"
 kill -9 "$rank1"
 if wait "$launcher"; then fail "the run went on after rank 1 was killed"; fi

@@ -3,25 +3,13 @@
 # forever): with PDW_MPI_RANK_TIMEOUT=2 the job ends within seconds, rank 0's error names the rank
 # and the checkpoint, and the checkpoint resumes (on 1 process) into the uninterrupted run.
 #   mpi_hung_rank.sh PDW SOURCE WORK MPIRUN...
-set -euo pipefail
-pdw=$1 source=$2 work=$3 && shift 3
-mpirun=("$@")
-tiny=$source/tests/app/tiny.toml
-rm -rf "$work" && mkdir -p "$work"
-fail() { echo "FAILED: $*" >&2; exit 1; }
+source "$(dirname "$0")/mpi_test_support.sh" "$@"
 
 long=(--config "$tiny" --population 8 --generations 40)
 "$pdw" evolve "${long[@]}" --out "$work/uninterrupted" > /dev/null 2> "$work/stderr.txt"
 PDW_MPI_RANK_TIMEOUT=2 "${mpirun[@]}" -n 2 "$pdw" evolve "${long[@]}" --out "$work/hung" > /dev/null 2> "$work/hung.txt" &
 launcher=$!
-rank1=""
-for _ in $(seq 600); do  # up to 30 s for rank 1 to exist and generation 2 to be saved
-  for p in $(pgrep -P "$launcher" 2> /dev/null); do
-    tr '\0' '\n' < "/proc/$p/environ" 2> /dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$p
-  done
-  [[ -n $rank1 && -f $work/hung/evolution.csv ]] && (($(wc -l < "$work/hung/evolution.csv") > 3)) && break
-  sleep 0.05
-done
+rank1=$(rank_of_run "$launcher" "$work/hung")
 [[ -n $rank1 ]] || fail "rank 1 of the run to stop was not found"
 kill -STOP "$rank1"
 stopped=$SECONDS
