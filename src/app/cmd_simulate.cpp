@@ -29,7 +29,7 @@ void add_simulate(CLI::App& app) {
                    number_setting(0, 1e7, "time units", "Stop after this much simulated time (0 = no limit; default 60, no limit when --steps is given)"));
   pdw::app::add_sim_flags(*cmd, o->sim, pdw::app::dt_flag | pdw::app::coulomb_friction_flag | pdw::app::no_impact_steps_flag | pdw::app::plain_stepping_flag);
   cmd->add_option("--out", o->out, "Write summary.json, trajectory.csv and events.csv into this folder (without it the summary is printed)");
-  add_setting_flag(*cmd, "--sample-interval", o->sample_interval, number_setting(1e-6, 1e6, "time units", "Time between trajectory.csv rows"));
+  add_setting_flag(*cmd, "--sample-interval", o->sample_interval, number_setting(1e-6, 1e6, "time units", "Time between trajectory.csv rows, a whole number of time steps --dt (default: 0.01, or the whole number of steps nearest it)"));
   cmd->add_flag("--section-rows", o->section_rows,
                 "trajectory.csv also gets a row just after each heel strike's impact (the model's Poincare section) and, "
                 "after its usual columns, heel_strikes (counting those rows) and the section state stance_thigh ... "

@@ -1,6 +1,7 @@
 #include "commands/simulate.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "commands/failure.hpp"
 #include "io/output_schema.hpp"
@@ -8,6 +9,12 @@
 #include "models/registry.hpp"
 
 namespace pdw::commands {
+
+double sample_interval(const SimulateRequest& r) {
+  if (r.sample_interval) return *r.sample_interval;
+  constexpr double default_interval = 0.01;
+  return std::max(1.0, std::round(default_interval / r.sim.dt)) * r.sim.dt;
+}
 
 SimulateResult simulate(const SimulateRequest& r) {
   const auto model = models::open_walker_file(r.walker.file, {.model = r.model, .allow_out_of_range = r.walker.allow_out_of_range, .sim = r.sim});
@@ -21,7 +28,7 @@ SimulateResult simulate(const models::Model& model, const SimulateRequest& r, co
   // nothing else would end the walk).  The stall and fall guards still end a walk that stops.
   const models::SimulationLimits limits{.max_steps = r.sim.max_steps,
                                         .max_time = r.seconds.value_or(r.sim.max_steps > 0 ? 0.0 : 60.0),
-                                        .sample_interval = r.out.empty() && !r.keep_trajectory ? 0.0 : r.sample_interval,
+                                        .sample_interval = r.out.empty() && !r.keep_trajectory ? 0.0 : sample_interval(r),
                                         .section_rows = r.section_rows && !r.out.empty()};
   const auto t0 = std::chrono::steady_clock::now();
   SimulateResult result{model.name(), model.simulate(limits), {}, model.warnings(), {}};

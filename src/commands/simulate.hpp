@@ -20,12 +20,17 @@ struct SimulateRequest {
   WalkerInput walker;
   std::string model;               // empty: the file's own; "ode" or "kneed" for a gene walker
   std::optional<double> seconds;   // simulated time limit (0 = none); unset: 60, or none when sim.max_steps is set
-  double sample_interval = 0.01;   // time between trajectory rows (with out)
+  // Time between trajectory rows (with out).  Unset: 0.01, as a whole number of the ODE walker's
+  // time steps (sim.dt), on which its rows are taken; a value set must be one (sim/simulate.hpp).
+  std::optional<double> sample_interval;
   bool section_rows = false;       // and a row at each section (models::SimulationLimits::section_rows)
   SimSettings sim;                 // its max_steps: the heel strikes to walk (0 = no limit); the rest the ODE walker's
   std::filesystem::path out;       // folder for the three files; empty: none, no trajectory kept
   bool keep_trajectory = false;    // sample the trajectory's rows even without out (Python)
 };
+
+// The rows' interval `r` asks for: its own, else 0.01 rounded to a whole number (≥ 1) of sim.dt.
+double sample_interval(const SimulateRequest& r);
 
 struct SimulateResult {
   std::string model;               // the model simulated (models::Model::name)

@@ -65,6 +65,21 @@ TEST(SimulateCommand, AFolderGetsTheSummaryReturnedAndTheTrajectory) {
   EXPECT_FALSE(s.walk.rows.empty());
 }
 
+// The default interval follows the time step (issue 26, probe 7 refuses an interval that is no
+// whole number of steps): at dt 0.0003 the rows are 33 steps, 0.0099, apart, and the summary says so.
+TEST(SimulateCommand, TheDefaultIntervalIsAWholeNumberOfTimeSteps) {
+  SimulateRequest r = shipped(1);
+  r.sim.dt = 0.0003;
+  r.keep_trajectory = true;
+  EXPECT_DOUBLE_EQ(pdw::commands::sample_interval(r), 33 * 0.0003);
+  const auto s = simulate(r);
+  ASSERT_GE(s.walk.rows.size(), 3u);
+  EXPECT_NEAR(s.walk.rows[2][0] - s.walk.rows[1][0], 33 * 0.0003, 1e-12);
+  EXPECT_DOUBLE_EQ(s.summary.at("settings").at("sample_interval").get<double>(), 33 * 0.0003);
+  r.sample_interval = 0.001;  // 3.33 steps
+  EXPECT_THROW(simulate(r), std::invalid_argument) << "an interval set by the caller is taken as it is, or refused";
+}
+
 TEST(SimulateCommand, AWalkThatNeverEndsIsRefused) {
   SimulateRequest r = shipped(0);
   r.seconds = 0.0;
