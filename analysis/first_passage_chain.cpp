@@ -13,7 +13,7 @@
 namespace pdw::analysis {
 namespace {
 
-std::string text(double v) { return significant_text(v, 4); }
+std::string chain_text(double v) { return significant_text(v, 4); }
 
 using Key = std::vector<long long>;
 
@@ -41,7 +41,7 @@ Mesh build(const StrideMapFamily& family, const Eigen::VectorXd& start, const st
       if (m.states.size() >= s.max_cells)
         throw MeshTooLarge("the Markov chain's mesh reached " + std::to_string(s.max_cells) +
                            " cells, the most allowed (max_cells), and still grows: coarsen it (wider cell_widths) or "
-                           "allow more cells (estimated memory " + text(memory_per_cell(static_cast<int>(start.size()), static_cast<int>(bins.size())) *
+                           "allow more cells (estimated memory " + chain_text(memory_per_cell(static_cast<int>(start.size()), static_cast<int>(bins.size())) *
                                                                          static_cast<double>(s.max_cells) / 1e6) + " MB at the limit)");
       m.states.push_back(x);
       m.fall.push_back(0.0);
@@ -102,13 +102,13 @@ FirstPassageChain first_passage_chain(const StrideMapFamily& family, const Eigen
                                 std::to_string(start.size()));
   for (Eigen::Index i = 0; i < s.cell_widths.size(); ++i)
     if (!(s.cell_widths(i) > 0 && std::isfinite(s.cell_widths(i))))
-      throw std::invalid_argument("Markov chain: cell width " + std::to_string(i) + " is " + text(s.cell_widths(i)) + ", expected > 0");
+      throw std::invalid_argument("Markov chain: cell width " + std::to_string(i) + " is " + chain_text(s.cell_widths(i)) + ", expected > 0");
   if (s.max_cells < 1) throw std::invalid_argument("Markov chain: max_cells 0, expected >= 1");
   const double per_cell = memory_per_cell(static_cast<int>(start.size()), s.slope_bins);
   if (per_cell * static_cast<double>(s.max_cells) > s.max_memory_mb * 1e6)
     throw MeshTooLarge("a Markov chain of up to " + std::to_string(s.max_cells) + " cells with " + std::to_string(s.slope_bins) +
-                       " slope bins needs an estimated " + text(per_cell * static_cast<double>(s.max_cells) / 1e6) +
-                       " MB, more than the " + text(s.max_memory_mb) + " MB allowed: allow fewer cells (max_cells) or fewer slope_bins");
+                       " slope bins needs an estimated " + chain_text(per_cell * static_cast<double>(s.max_cells) / 1e6) +
+                       " MB, more than the " + chain_text(s.max_memory_mb) + " MB allowed: allow fewer cells (max_cells) or fewer slope_bins");
 
   const Mesh m = build(family, start, bins, s);
   const auto n = static_cast<Eigen::Index>(m.states.size());

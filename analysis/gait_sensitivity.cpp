@@ -9,7 +9,7 @@
 namespace pdw::analysis {
 namespace {
 
-std::string text(double v) { return significant_text(v, 6); }
+std::string gsn_text(double v) { return significant_text(v, 6); }
 
 // The nominal orbit's strides from each of its points, in phase order.
 std::vector<StrideOutcome> nominal_strides(const StrideMap& map, const std::vector<Eigen::VectorXd>& orbit) {
@@ -44,7 +44,7 @@ GaitResponse respond(const StrideMap& map, const std::vector<Eigen::VectorXd>& o
   };
   const auto fall = [&](const std::string& why) {
     r.fell = true;
-    r.failure = "falls " + std::to_string(r.step_time.size()) + " steps after a step-down of " + text(h) + " from phase " +
+    r.failure = "falls " + std::to_string(r.step_time.size()) + " steps after a step-down of " + gsn_text(h) + " from phase " +
                 std::to_string(phase) + " (" + why + ")";
     return r;
   };
@@ -71,11 +71,11 @@ GaitResponse respond(const StrideMap& map, const std::vector<Eigen::VectorXd>& o
 
 double step_down_slope_change(double slope, double step_length, double height) {
   if (!(step_length > 0 && std::isfinite(step_length)))
-    throw std::invalid_argument("step-down: the gait's step length is " + text(step_length) + ", expected > 0 (the slope step needs it)");
+    throw std::invalid_argument("step-down: the gait's step length is " + gsn_text(step_length) + ", expected > 0 (the slope step needs it)");
   const double s = height * std::cos(slope) / step_length;
   if (!(std::abs(s) < 1.0))
-    throw std::invalid_argument("step-down: height " + text(height) + " is more than one step of length " + text(step_length) +
-                                " can drop on slope " + text(slope));
+    throw std::invalid_argument("step-down: height " + gsn_text(height) + " is more than one step of length " + gsn_text(step_length) +
+                                " can drop on slope " + gsn_text(slope));
   return std::asin(s);
 }
 
@@ -88,9 +88,9 @@ GaitSensitivity gait_sensitivity(const StrideMap& map, const std::vector<Eigen::
                                  double height, const GaitSensitivitySettings& s) {
   if (orbit.empty()) throw std::invalid_argument("gait sensitivity: the orbit has no points");
   if (!(height > 0 && std::isfinite(height)))
-    throw std::invalid_argument("gait sensitivity: step-down height " + text(height) + ", expected > 0");
+    throw std::invalid_argument("gait sensitivity: step-down height " + gsn_text(height) + ", expected > 0");
   if (s.max_steps < 1) throw std::invalid_argument("gait sensitivity: max_steps " + std::to_string(s.max_steps) + ", expected >= 1");
-  if (!(s.decay > 0 && s.decay < 1)) throw std::invalid_argument("gait sensitivity: decay " + text(s.decay) + ", expected in (0, 1)");
+  if (!(s.decay > 0 && s.decay < 1)) throw std::invalid_argument("gait sensitivity: decay " + gsn_text(s.decay) + ", expected in (0, 1)");
   const std::vector<StrideOutcome> nominal = nominal_strides(map, orbit);
   GaitSensitivity g;
   g.height = height;

@@ -12,7 +12,7 @@
 namespace pdw::analysis {
 namespace {
 
-std::string text(double v) { return significant_text(v, 6); }
+std::string basin_text(double v) { return significant_text(v, 6); }
 
 enum class Fate { converged, fell, undecided };
 
@@ -36,11 +36,11 @@ SectionBasin section_basin(const StrideMap& map, const std::vector<Eigen::Vector
     throw std::invalid_argument("basin: a " + std::to_string(jacobian.rows()) + " x " + std::to_string(jacobian.cols()) +
                                 " Jacobian for a section of dimension " + std::to_string(n));
   if (!(s.half_width > 0 && std::isfinite(s.half_width)))
-    throw std::invalid_argument("basin: half-width " + text(s.half_width) + ", expected > 0 [section units]");
+    throw std::invalid_argument("basin: half-width " + basin_text(s.half_width) + ", expected > 0 [section units]");
   if (s.samples < 1) throw std::invalid_argument("basin: " + std::to_string(s.samples) + " samples, expected >= 1");
   if (s.max_steps < 1) throw std::invalid_argument("basin: max_steps " + std::to_string(s.max_steps) + ", expected >= 1");
-  if (!(s.tolerance > 0)) throw std::invalid_argument("basin: tolerance " + text(s.tolerance) + ", expected > 0");
-  if (!(s.confidence > 0 && s.confidence < 1)) throw std::invalid_argument("basin: confidence " + text(s.confidence) + ", expected in (0, 1)");
+  if (!(s.tolerance > 0)) throw std::invalid_argument("basin: tolerance " + basin_text(s.tolerance) + ", expected > 0");
+  if (!(s.confidence > 0 && s.confidence < 1)) throw std::invalid_argument("basin: confidence " + basin_text(s.confidence) + ", expected in (0, 1)");
 
   SectionBasin b;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullU);

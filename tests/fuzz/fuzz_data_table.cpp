@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     (void)pdw::analysis::parse_section_event(last_line);
   } catch (const std::invalid_argument& e) {
-    require(starts_with(e.what(), "--event '"), std::string("event error without the event: ") + e.what());
+    require(starts_with(e.what(), "event '"), std::string("event error without the event: ") + e.what());
   }
   pdw::analysis::DataTable t;
   try {

@@ -38,7 +38,7 @@ extern "C" void note_termination(int signal) {
   std::raise(signal);
 }
 
-Message::NameOf note_names = [](const std::string& field) { return field; };
+pdw::Message::NameOf note_names = [](const std::string& field) { return field; };
 
 // Where the run stands when its job ends early.
 Message checkpoint_note(const std::filesystem::path& out, int ranks) {
@@ -95,7 +95,7 @@ MpiLaunch::~MpiLaunch() {
 
 bool MpiLaunch::serves() const { return impl_ && impl_->session.rank() != master_rank; }
 
-void MpiLaunch::name_fields(Message::NameOf name_of) { note_names = std::move(name_of); }
+void MpiLaunch::name_fields(pdw::Message::NameOf name_of) { note_names = std::move(name_of); }
 
 int MpiLaunch::serve() {
   serve_evaluations(impl_->session, [](std::string_view bytes) -> std::unique_ptr<ga::Problem> {
@@ -136,7 +136,7 @@ MpiLaunch::MpiLaunch(int&, char**&) {
 MpiLaunch::~MpiLaunch() = default;
 bool MpiLaunch::serves() const { return false; }
 int MpiLaunch::serve() { return 0; }
-void MpiLaunch::name_fields(Message::NameOf) {}
+void MpiLaunch::name_fields(pdw::Message::NameOf) {}
 evolve::EvaluatorFactory mpi_evaluators(std::size_t, const std::filesystem::path&) { return {}; }
 
 #endif

@@ -24,7 +24,7 @@ class MpiLaunch {
   bool serves() const;  // a rank other than 0: serve() instead of running the command
   int serve();          // returns the process's exit code
   // How the front end names a field (pdw: the flag) in the note mpi_evaluators composes.
-  void name_fields(Message::NameOf name_of);
+  void name_fields(pdw::Message::NameOf name_of);
 
  private:
   struct Impl;
