@@ -212,6 +212,8 @@ std::vector<ConfigField> make_config_fields() {
                         "the ODE and exact orbits this close (nearest phase, max-norm)"));
   f.push_back(number<C>("stability.multiplier_tolerance", [](auto& c) -> auto& { return c.problem.stability.multiplier_tolerance; },
                         1e-9, 10, 0.15, "", "the ODE and exact orbits' max |multiplier| this close"));
+  f.push_back(integer<C>("stability.max_period", [](auto& c) -> auto& { return c.problem.stability.max_period; }, 1, 16, 8, "",
+                         "the longest gait period the walks' orbits are looked for with (the smallest k that repeats)"));
   f.push_back(number<C>("stability.margin_step", [](auto& c) -> auto& { return c.problem.stability.margin_step; }, 1e-6, 0.5,
                         0.01, "rad", "slope step of the orbit's continuation up the slope"));
   f.push_back(integer<C>("stability.margin_steps", [](auto& c) -> auto& { return c.problem.stability.margin_steps; }, 0, 1000,

@@ -4,9 +4,11 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
+#include "analysis/periodicity.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "evolve/walker_analysis.hpp"
@@ -54,13 +56,35 @@ Outcome outcome_of(const analysis::GaitSeries& walk) {
   return Outcome::fell;
 }
 
-// 1 and 2, the period the walk's last sections repeat with more closely first.
-std::array<int, 2> walk_periods(const analysis::GaitSeries& walk) {
-  const auto& x = walk.sections;
-  const auto spread = [&](std::size_t k) {
-    return x.size() > k ? (x.back() - x[x.size() - 1 - k]).cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+// The periods to try for the walk's orbit, best first: the smallest k <= max_period whose last whole
+// cycle repeats (each of the last k sections within `tolerance` of the one k steps before), else the
+// k whose last cycle comes closest; then the closest of the others.  Two, as the ladder tried 1 and 2.
+std::vector<int> walk_periods(const analysis::GaitSeries& walk, int max_period, double tolerance) {
+  std::vector<double> spread;
+  for (int k = 1; k <= max_period; ++k) spread.push_back(analysis::tail_spread(walk.sections, k, k));
+  const auto closest_except = [&](int skip) {
+    int best = 0;
+    for (int k = 1; k <= max_period; ++k)
+      if (k != skip && (best == 0 || spread[k - 1] < spread[best - 1])) best = k;
+    return best;
   };
-  return spread(2) < spread(1) ? std::array{2, 1} : std::array{1, 2};
+  int first = 0;
+  for (int k = 1; k <= max_period && first == 0; ++k)
+    if (spread[k - 1] <= tolerance) first = k;
+  if (first == 0) first = closest_except(0);
+  std::vector<int> periods{first};
+  if (const int second = closest_except(first); second != 0) periods.push_back(second);
+  return periods;
+}
+
+// The smallest proper divisor d of the orbit's period k whose points repeat after d steps: an orbit
+// of P^k that is really one of P^d (a walk converging onto a period-1 orbit with a negative
+// multiplier repeats best every second step, and P^2's fixed point is then that orbit).  k if none.
+int reduced_period(const std::vector<Eigen::VectorXd>& points, int k, double tolerance) {
+  for (int d = 1; d < k; ++d)
+    if (k % d == 0 && static_cast<int>(points.size()) == k && (points[d] - points[0]).cwiseAbs().maxCoeff() <= tolerance)
+      return d;
+  return k;
 }
 
 std::string walk_failure(const char* model, const analysis::GaitSeries& walk) {
@@ -100,23 +124,21 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
     s.failure = walk_failure("the exact model's", walk);
     return s;
   }
-  // Rung 3: the exact model's orbit from where its walk got to, of the walk's own period (1 or 2,
-  // whichever its last sections repeat with more closely; a period-2 gait has an unstable period-1
-  // orbit beside it, which is not the walker's gait), else of the other; the ODE walker's of the
-  // same period from where its walk got to; and the two the same.
+  // Rung 3: the exact model's orbit from where its walk got to, of the walk's own period (the
+  // smallest k <= max_period its last sections repeat with; a period-2k gait has an unstable
+  // period-k orbit beside it, which is not the walker's gait), else of the next closest; reduced to
+  // a divisor's when it is one; the ODE walker's of the same period from where its walk got to; and
+  // the two the same.
   Orbit exact;
   int period = 0;
-  for (int k_try : walk_periods(walk)) {
+  for (int k_try : walk_periods(walk, settings.max_period, settings.settle_tolerance)) {
     exact = exact_orbit_of(k, walk.sections.back(), k_try);
     if (!exact.found) continue;
-    period = k_try;
-    // A walk that converges onto a period-1 orbit with a negative multiplier repeats best every
-    // second step, and P^2's fixed point is then that period-1 orbit (its multipliers squared).
-    const auto points = analysis::orbit_points(kneed_section_map(k), exact.x, period);
-    if (period == 2 && points.size() == 2 &&
-        (points[1] - points[0]).cwiseAbs().maxCoeff() <= analysis::AnalysisSettings{}.periodicity_tolerance) {
-      exact = exact_orbit_of(k, exact.x, 1);
-      period = exact.found ? 1 : 0;
+    period = reduced_period(analysis::orbit_points(kneed_section_map(k), exact.x, k_try), k_try,
+                            analysis::AnalysisSettings{}.periodicity_tolerance);
+    if (period != k_try) {
+      exact = exact_orbit_of(k, exact.x, period);
+      if (!exact.found) period = 0;
     }
     break;
   }

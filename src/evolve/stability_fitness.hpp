@@ -8,8 +8,9 @@
 //   + exact steps / walk_steps                     in [0, 1]   the exact planar model (src/kneed,
 //                                                              exact Jacobians) walks from its start
 //   + 1                                            the same orbit in both models: Newton finds the
-//                                                  exact model's orbit of the walk's period (1 or 2,
-//                                                  else the other) from that walk's last section
+//                                                  exact model's orbit of the walk's period (the
+//                                                  smallest k <= max_period its last sections repeat
+//                                                  with, else the closest two) from that walk's last section
 //                                                  and the ODE walker's of that period from its
 //                                                  walk's last section; each walk ended on its
 //                                                  orbit (within settle_tolerance: it converges
@@ -46,6 +47,9 @@ struct StabilitySettings {
   // differs from the exact model's by up to 0.03.
   double orbit_tolerance = 0.05; // |x*ODE − x*exact|_inf
   double multiplier_tolerance = 0.15;  // | max|λ|_ODE − max|λ|_exact |
+  // The longest gait period looked for in the walks (a period-2 gait doubles into 4 and 8 within
+  // a few thousandths of a radian: docs/sweep.md).
+  int max_period = 8;
   double margin_step = 0.01;     // [rad] slope step of the branch continuation
   int margin_steps = 4;          // steps looked at up the slope (the margin is capped at their sum)
 };
@@ -58,7 +62,7 @@ struct StabilityScore {
   Outcome ode_outcome = Outcome::walking;  // walking: it completed ode_steps
   // The exact model's walk from the start (run only when the ODE walk completed).
   int steps = 0;
-  int period = 0;              // of the orbit both models walk (1 or 2), 0 = none
+  int period = 0;              // of the orbit both models walk (1 .. max_period), 0 = none
   double end_distance = std::numeric_limits<double>::quiet_NaN();    // the farther walk's end from its orbit
   double orbit_distance = std::numeric_limits<double>::quiet_NaN();  // the ODE orbit to the exact one
   double ode_max_multiplier = std::numeric_limits<double>::quiet_NaN();

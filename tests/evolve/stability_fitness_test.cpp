@@ -138,6 +138,30 @@ TEST(StabilityFitness, AWalkThatHasNotSettledOnItsOrbitEarnsNoOrbit) {
   EXPECT_DOUBLE_EQ(settled.fitness, 3.0 + 2.0 * (1.0 - settled.max_multiplier));
 }
 
+// The from-rest walker of slope 0.12 walks period 2 up to 0.12185, where its gait doubles into
+// period 4, stable up to the next doubling at 0.12512 (the exact model, docs/sweep.md).  At 0.1235
+// it falls from rest; from θ 0.29 and a push of 0.12 rad/s both models walk onto the period-4 gait
+// (pdw analyse: period 4 in ODE at dt 0.005 and in the exact model, max |λ| 0.074).  The score
+// counts it; with the ladder's old periods (max_period 2) it has no orbit of the walk's period.
+TEST(StabilityFitness, APeriodFourGaitScoresItsPeriodFourOrbit) {
+  Walker w = shipped("evolved-stability-rest-slope0.12");
+  w.slope = 0.1235;
+  w.genes.theta = 0.29;
+  w.options.initial_push = 0.12;
+  StabilitySettings settings;
+  settings.margin_steps = 0;  // the orbit is the point here
+  const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);
+  EXPECT_EQ(s.period, 4) << s.failure;
+  EXPECT_NEAR(s.exact_max_multiplier, 0.0743, 1e-3);
+  EXPECT_LT(s.orbit_distance, settings.orbit_tolerance);
+  EXPECT_DOUBLE_EQ(s.fitness, 3.0 + 2.0 * (1.0 - s.max_multiplier));
+  settings.max_period = 2;
+  const StabilityScore two = stability_score(w, evaluation_sim(1000), settings);
+  EXPECT_EQ(two.steps, settings.walk_steps) << two.failure;
+  EXPECT_EQ(two.period, 0);
+  EXPECT_LE(two.fitness, 2.0) << two.failure;
+}
+
 TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
   const Walker w = shipped("slope0.05-push");
   WalkerProblemSettings ps;
