@@ -24,6 +24,7 @@ add_library(pdw_evolve STATIC
   certify.cpp
   basin.cpp
   stability_fitness.cpp
+  walk_period.cpp
   walker_sweep.cpp
   walker_analysis.cpp
   crosscheck.cpp

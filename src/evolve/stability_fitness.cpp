@@ -4,13 +4,12 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
-#include <vector>
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
-#include "analysis/periodicity.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
+#include "evolve/walk_period.hpp"
 #include "evolve/walker_analysis.hpp"
 #include "evolve/walker_stride_map.hpp"
 #include "kneed/from_genes.hpp"
@@ -54,37 +53,6 @@ Outcome outcome_of(const analysis::GaitSeries& walk) {
   for (Outcome o : {Outcome::stalled, Outcome::blew_up, Outcome::ode_error})
     if (walk.ended == to_string(o)) return o;
   return Outcome::fell;
-}
-
-// The periods to try for the walk's orbit, best first: the smallest k <= max_period whose last whole
-// cycle repeats (each of the last k sections within `tolerance` of the one k steps before), else the
-// k whose last cycle comes closest; then the closest of the others.  Two, as the ladder tried 1 and 2.
-std::vector<int> walk_periods(const analysis::GaitSeries& walk, int max_period, double tolerance) {
-  std::vector<double> spread;
-  for (int k = 1; k <= max_period; ++k) spread.push_back(analysis::tail_spread(walk.sections, k, k));
-  const auto closest_except = [&](int skip) {
-    int best = 0;
-    for (int k = 1; k <= max_period; ++k)
-      if (k != skip && (best == 0 || spread[k - 1] < spread[best - 1])) best = k;
-    return best;
-  };
-  int first = 0;
-  for (int k = 1; k <= max_period && first == 0; ++k)
-    if (spread[k - 1] <= tolerance) first = k;
-  if (first == 0) first = closest_except(0);
-  std::vector<int> periods{first};
-  if (const int second = closest_except(first); second != 0) periods.push_back(second);
-  return periods;
-}
-
-// The smallest proper divisor d of the orbit's period k whose points repeat after d steps: an orbit
-// of P^k that is really one of P^d (a walk converging onto a period-1 orbit with a negative
-// multiplier repeats best every second step, and P^2's fixed point is then that orbit).  k if none.
-int reduced_period(const std::vector<Eigen::VectorXd>& points, int k, double tolerance) {
-  for (int d = 1; d < k; ++d)
-    if (k % d == 0 && static_cast<int>(points.size()) == k && (points[d] - points[0]).cwiseAbs().maxCoeff() <= tolerance)
-      return d;
-  return k;
 }
 
 std::string walk_failure(const char* model, const analysis::GaitSeries& walk) {
