@@ -3,7 +3,7 @@
 pdw_add_test(pdw_commands_tests
   SOURCES analyse_test.cpp sweep_test.cpp simulate_test.cpp basin_test.cpp certify_test.cpp crosscheck_test.cpp
           evolve_test.cpp run_test.cpp render_test.cpp plot_test.cpp walker_input_test.cpp analyse_data_test.cpp
-          trajectory_round_trip_test.cpp measure_test.cpp frontier_test.cpp
+          trajectory_round_trip_test.cpp measure_test.cpp frontier_test.cpp pareto_test.cpp
   LIBS pdw_commands)
 # render_test.cpp reads its MP4s back with tests/render/video's probe.
 if(TARGET pdw_render)
