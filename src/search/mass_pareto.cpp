@@ -238,7 +238,10 @@ MassPoint evaluate_mass_point(const std::vector<double>& genome, const MassParet
   p.genome = genome;
   walk_and_orbit(p, settings);
   if (p.feasible) {
-    p.objectives = {settings.cost == Cost::lowest_slope ? p.lowest_cost_of_transport : p.cost_of_transport, p.max_multiplier};
+    // A steady gait's cost of transport is sin γ of its slope (the measured energy ratios, kept in
+    // the point, agree to ~1e-12): scored as sin γ, so that integration noise in the energy does not
+    // rank walkers whose gaits end at the same slope (their max |λ| does).
+    p.objectives = {std::sin(settings.cost == Cost::lowest_slope ? p.lowest_slope : settings.slope), p.max_multiplier};
   } else {
     const double penalty = p.steps < settings.walk_steps
                                ? fell_penalty + 1.0 - static_cast<double>(p.steps) / settings.walk_steps

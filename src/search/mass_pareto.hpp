@@ -13,7 +13,9 @@
 // energetics.hpp), so at the fixed slope it cannot be lowered (Cost::at_slope, kept to show it);
 // what a mass distribution changes is how low a slope its gait still walks stably on, and so the
 // lowest cost of transport it can walk with: Cost::lowest_slope (the default) follows the orbit
-// down the slope while it stays stable (near_zero_slope.hpp) and scores the cost there.
+// down the slope while it stays stable (near_zero_slope.hpp) and scores the cost there.  Scored
+// as sin γ of that slope; the measured energy ratios (cost_of_transport, lowest_cost_of_transport)
+// are kept beside it and agree with it to ~1e-12, so the ranking is not made by integration noise.
 //
 // A genome that falls, or whose walk does not settle on an orbit, gets both objectives a penalty
 // above every feasible one (a ladder: the fewer steps walked, the higher), so NSGA-II, which has
