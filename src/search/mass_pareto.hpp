@@ -47,7 +47,10 @@ struct MassParetoSettings {
   int max_period = 8;           // the longest gait period looked for
   double settle_tolerance = 1e-4;  // the walk's end to its orbit (nearest phase), as the stability score's
   Cost cost = Cost::lowest_slope;
-  LowEndSettings low_end{0.01, 1e-3, 0.0, true, {}};  // Cost::lowest_slope: down the slope while stable
+  // Cost::lowest_slope: down the slope while stable, in steps of 0.0025 (a slope interval where the
+  // stride fails, narrower than the step, would be stepped over: at 0.01 one walker's gait at 0.1 was
+  // joined to another orbit below a gap 0.0901-0.0946 where its stance knee lifts the foot off).
+  LowEndSettings low_end{0.0025, 1e-3, 0.0, true, {}};
   // Generation 0: these walkers' genomes (their slopes ignored, genes clamped into the bounds),
   // then mutated clones of them in turn (each gene + a normal deviate of clone_sigma × its range,
   // clamped), as pdw evolve's seeding; without walkers, uniform in the bounds (pagmo's).
