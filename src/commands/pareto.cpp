@@ -98,7 +98,7 @@ ParetoResult pareto(const ParetoRequest& r, const Note& note) {
     try {
       result.settings.start_from.push_back(io::load_walker_file(file, true).walker);
     } catch (const std::exception& e) {
-      bad_request("pdw pareto: --start-from " + file + ": " + e.what() + " (expected a gene walker file)");
+      bad_request("pdw pareto: start_from " + file + ": " + e.what() + " (expected a gene walker file)");
     }
   }
   const auto& s = result.settings;

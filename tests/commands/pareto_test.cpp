@@ -118,7 +118,7 @@ TEST(MassPareto, BadSettingsAndFilesAreRefusedNamingThem) {
   refused(r, "cost 'cheap': expected lowest_slope or at_slope");
   r = {};
   r.start_from = {"/nonexistent/walker.json"};
-  refused(r, "--start-from /nonexistent/walker.json");
+  refused(r, "start_from /nonexistent/walker.json");
   r = {};
   r.settings.low_end.tolerance = 0.1;
   refused(r, "low-end tolerance = 0.1, expected in (0, low-end step]");
