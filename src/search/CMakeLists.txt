@@ -1,8 +1,9 @@
-# pdw_search: the optimiser searches over the genes in the exact model.  `pdw frontier`'s
-# (docs/frontier.md): its objective (the steepest slope a walker's gait is stable on and reached from its start, in the exact model) and the
-# multi-start CMA-ES over the genes, from pagmo2 (Debian's libpagmo-dev; required).  No files: the
-# command checkpoints what it hands back.  `pdw pareto`'s (docs/pareto.md): NSGA-II over the genes for
-# the mass distribution, cost of transport against max |λ|, and the low end of a branch in the slope.
+# pdw_search: the optimiser searches over the genes in the exact model, with pagmo2 (Debian's
+# libpagmo-dev; required).  `pdw frontier`'s (docs/frontier.md): its objective (the steepest slope a
+# walker's gait is stable on and reached from its start) and the multi-start CMA-ES over the genes.
+# `pdw pareto`'s (docs/pareto.md): NSGA-II over the genes for the mass distribution (cost of
+# transport against max |λ|) and the low end of a branch in the slope.  No files: the commands
+# write what they hand back.
 find_package(Pagmo REQUIRED)
 add_library(pdw_search STATIC frontier_objective.cpp frontier_search.cpp mass_pareto.cpp near_zero_slope.cpp)
 target_include_directories(pdw_search PUBLIC ${PDW_SOURCE_ROOT}/src)
