@@ -241,13 +241,16 @@ struct WalkerSim::Impl {
   double flexion_rate(int i) const { return bodies.knee_flexion_rate(i); }
 
   // The part of the probe the next step reads before its first integration measures it all again
-  // (armed(): the airborne feet's depths, the free bent knees' flexions), the rest left as it was.
-  // One knee flexion (ODE's hinge angle) costs ~320 instructions, a tenth of what the loop adds to
-  // ODE's step: measuring all after canonicalising was 2 % of a step (docs/results/benchmarks.md).
-  void measure_guards() {
+  // (armed(): the airborne feet's depths, the free bent knees' flexions), the rest left as it was,
+  // measured again only where canonicalising moved a body it depends on (the probe was measured
+  // on the state just before: every measure() follows the change of state it probes).  One knee
+  // flexion (ODE's hinge angle) costs ~320 instructions, a tenth of what the loop adds to ODE's
+  // step: measuring all after canonicalising was 2 % of a step (docs/results/benchmarks.md).
+  void measure_guards(const ode::WalkerBodies::Moved& moved) {
     for (int i = 0; i < 2; ++i) {
-      if (!state.foot_down[i]) probe.depth[i] = bodies.foot_depth(i);
-      if (state.knee_bent[i] && !state.knee_locked[i]) probe.flexion[i] = bodies.knee_flexion(i);
+      if (!state.foot_down[i] && moved.shank[i]) probe.depth[i] = bodies.foot_depth(i);
+      if (state.knee_bent[i] && !state.knee_locked[i] && (moved.thigh[i] || moved.shank[i]))
+        probe.flexion[i] = bodies.knee_flexion(i);
     }
   }
 
@@ -641,8 +644,7 @@ struct WalkerSim::Impl {
     // stride map restarted from a walk's state is that walk's own next step.
     if (struck_heel && settings.impact_steps && settings.persistent_contacts) place_on_full_state(full_state());
     struck_heel = false;
-    bodies.canonicalise_quaternions();
-    measure_guards();  // of the canonical state, as a restored run would measure it
+    measure_guards(bodies.canonicalise_quaternions());  // of the canonical state, as a restored run would measure it
     judge();
   }
 

@@ -152,6 +152,10 @@ WalkerBodies::WalkerBodies(World& world, const Walker& walker, const ContactSett
     dJointSetHingeParam(leg.knee, dParamStopERP, contact.knee_stop_erp);
     dJointSetHingeParam(leg.knee, dParamStopCFM, contact.knee_stop_cfm);
   }
+  const dBodyID bodies[4] = {legs_[0].thigh, legs_[0].shank, legs_[1].thigh, legs_[1].shank};
+  for (int i = 0; i < 4; ++i)
+    arrays_[i] = {dBodyGetPosition(bodies[i]), dBodyGetQuaternion(bodies[i]), dBodyGetLinearVel(bodies[i]),
+                  dBodyGetAngularVel(bodies[i])};
   hip_ = dJointCreateHinge(w, nullptr);
   dJointAttach(hip_, legs_[0].thigh, legs_[1].thigh);
   dJointSetHingeAnchor(hip_, hip.x(), hip.y(), hip.z());
@@ -217,18 +221,14 @@ void WalkerBodies::set_planar_state(int stance, double contact_y, const std::arr
 
 WalkerBodyStates WalkerBodies::state() const {
   WalkerBodyStates s{};
-  const dBodyID bodies[4] = {legs_[0].thigh, legs_[0].shank, legs_[1].thigh, legs_[1].shank};
   for (int i = 0; i < 4; ++i) {
-    const dReal* p = dBodyGetPosition(bodies[i]);
-    const dReal* q = dBodyGetQuaternion(bodies[i]);
-    const dReal* v = dBodyGetLinearVel(bodies[i]);
-    const dReal* w = dBodyGetAngularVel(bodies[i]);
+    const BodyArrays& b = arrays_[i];
     for (int k = 0; k < 3; ++k) {
-      s[i].position[k] = p[k];
-      s[i].linear_velocity[k] = v[k];
-      s[i].angular_velocity[k] = w[k];
+      s[i].position[k] = b.position[k];
+      s[i].linear_velocity[k] = b.linear_velocity[k];
+      s[i].angular_velocity[k] = b.angular_velocity[k];
     }
-    for (int k = 0; k < 4; ++k) s[i].quaternion[k] = q[k];
+    for (int k = 0; k < 4; ++k) s[i].quaternion[k] = b.quaternion[k];
   }
   return s;
 }
@@ -244,6 +244,19 @@ void WalkerBodies::set_state(const WalkerBodyStates& s) {
 }
 
 namespace {
+// ODE's dNormalize4 (dxSafeNormalize4 in its odemath.cpp) written out: the same operations in the
+// same order, so the same bits (a test compares the two), without a library call per pass.  A
+// quaternion with no length is left to ODE, which reports it.
+void normalise_as_ode(dQuaternion q) {
+  const double l = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!(l > 0.0)) {
+    dNormalize4(q);
+    return;
+  }
+  const double r = 1.0 / std::sqrt(l);
+  for (int k = 0; k < 4; ++k) q[k] *= r;
+}
+
 // A quaternion that ODE's own normalisation leaves unchanged, as close to q as rounding allows.
 // Renormalising usually reaches one within two passes; where it cycles, nudging by an ulp breaks
 // the cycle.  The rotation moves by ~1e-16 rad, far below anything the simulation resolves.
@@ -252,7 +265,7 @@ void make_fixed_point_of_normalise(dQuaternion q) {
     for (int pass = 0; pass < 4; ++pass) {
       dQuaternion n;
       std::copy_n(q, 4, n);
-      dNormalize4(n);
+      normalise_as_ode(n);
       if (std::equal(n, n + 4, q)) return;
       std::copy_n(n, 4, q);
     }
@@ -261,15 +274,23 @@ void make_fixed_point_of_normalise(dQuaternion q) {
 }
 }  // namespace
 
-void WalkerBodies::canonicalise_quaternions() {
-  for (const auto& leg : legs_) {
-    for (dBodyID body : {leg.thigh, leg.shank}) {
+void normalise_quaternion_as_ode(dQuaternion q) { normalise_as_ode(q); }
+
+WalkerBodies::Moved WalkerBodies::canonicalise_quaternions() {
+  Moved moved{};
+  for (int i = 0; i < 2; ++i) {
+    const dBodyID bodies[2] = {legs_[i].thigh, legs_[i].shank};
+    for (int b = 0; b < 2; ++b) {
+      const dReal* current = dBodyGetQuaternion(bodies[b]);
       dQuaternion q;
-      std::copy_n(dBodyGetQuaternion(body), 4, q);
+      std::copy_n(current, 4, q);
       make_fixed_point_of_normalise(q);
-      if (!std::equal(q, q + 4, dBodyGetQuaternion(body))) dBodySetQuaternion(body, q);
+      if (std::equal(q, q + 4, current)) continue;
+      dBodySetQuaternion(bodies[b], q);
+      (b == 0 ? moved.thigh : moved.shank)[i] = true;
     }
   }
+  return moved;
 }
 
 int WalkerBodies::add_ground_contacts(dJointGroupID group, const std::array<FootGround, 2>& feet, double depth_rate) {

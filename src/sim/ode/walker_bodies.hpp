@@ -28,6 +28,10 @@ struct ContactSettings {
   double coulomb_friction = 1000.0;  // > 0: Coulomb's coefficient; 0: unbounded friction (SimSettings)
 };
 
+// ODE's quaternion normalisation (dNormalize4) as canonicalise_quaternions computes it; for the
+// test that the two agree bit for bit.
+void normalise_quaternion_as_ode(dQuaternion q);
+
 class WalkerBodies {
  public:
   WalkerBodies(World& world, const Walker& walker, const ContactSettings& contact);
@@ -46,7 +50,11 @@ class WalkerBodies {
   void set_state(const WalkerBodyStates& s);
   // ODE renormalises a quaternion it is given, which can move its last bits; replacing each body's
   // quaternion by a fixed point of that renormalisation makes state() -> set_state() exact.
-  void canonicalise_quaternions();
+  // Returns which bodies it changed: what was measured of the others still holds.
+  struct Moved {
+    std::array<bool, 2> thigh{}, shank{};
+  };
+  Moved canonicalise_quaternions();
 
   // How a foot meets the ground this step.  A resting foot keeps its contact joint whether or not
   // it touches (rolling lifts it by ~(h·ω)²·d per step, which would otherwise drop the contact,
@@ -103,6 +111,12 @@ class WalkerBodies {
     Geom thigh_box, shank_box, foot;
     dJointID knee = nullptr;
   };
+  // ODE's own arrays of each body's state, in WalkerBodyStates' order: they live as long as the
+  // body, so state(), called every step, reads them without four library calls a body.
+  struct BodyArrays {
+    const dReal *position, *quaternion, *linear_velocity, *angular_velocity;
+  };
+  std::array<BodyArrays, 4> arrays_{};
   const Walker walker_;
   const double coulomb_friction_;
   std::array<Leg, 2> legs_;

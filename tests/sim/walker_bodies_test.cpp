@@ -1,0 +1,74 @@
+// The quaternion canonicalisation the step loop runs after every step: its normalisation is ODE's
+// bit for bit, it reports exactly the bodies it changed (the step loop re-measures only those), and
+// it leaves a state that state() -> set_state() reproduces exactly.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "sim/ode/walker_bodies.hpp"
+
+namespace pdw::ode {
+namespace {
+
+bool same_bits(const dReal* a, const dReal* b, int n) { return std::memcmp(a, b, n * sizeof(dReal)) == 0; }
+
+TEST(WalkerBodies, NormalisationIsOdesBitForBit) {
+  World world;  // initialises ODE
+  std::mt19937_64 rng(26);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> ulps(-3, 3);
+  int differed_from_input = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    dQuaternion q;
+    for (auto& x : q) x = normal(rng);
+    if (trial % 2 == 0) {  // near unit length, as after a step: where the last bits decide
+      const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      for (auto& x : q) {
+        x /= l;
+        for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? 2.0 : -2.0);
+      }
+    } else {
+      for (auto& x : q) x *= std::exp2(trial % 40 - 20);
+    }
+    dQuaternion ours, odes;
+    std::memcpy(ours, q, sizeof q);
+    std::memcpy(odes, q, sizeof q);
+    normalise_quaternion_as_ode(ours);
+    dNormalize4(odes);
+    ASSERT_TRUE(same_bits(ours, odes, 4)) << "trial " << trial;
+    differed_from_input += !same_bits(odes, q, 4);
+  }
+  EXPECT_GT(differed_from_input, 100000);  // the comparison saw real renormalisations
+}
+
+TEST(WalkerBodies, CanonicalisingReportsExactlyTheBodiesItChanged) {
+  World world;
+  const Walker walker;
+  WalkerBodies bodies(world, walker, ContactSettings{});
+  bodies.set_initial_pose(-0.4, 0.3, 50.0, 0.7);  // far above the ground, spinning: no contacts
+  int moved_total = 0, unmoved_total = 0;
+  for (int step = 0; step < 400; ++step) {
+    dWorldStep(world.id(), 0.001);
+    const WalkerBodyStates raw = bodies.state();
+    const WalkerBodies::Moved moved = bodies.canonicalise_quaternions();
+    const WalkerBodyStates canonical = bodies.state();
+    for (int i = 0; i < 4; ++i) {  // thigh 0, shank 0, thigh 1, shank 1
+      const bool changed = !same_bits(raw[i].quaternion, canonical[i].quaternion, 4);
+      const bool reported = (i % 2 == 0 ? moved.thigh : moved.shank)[i / 2];
+      ASSERT_EQ(changed, reported) << "step " << step << ", body " << i;
+      ASSERT_TRUE(same_bits(raw[i].position, canonical[i].position, 3));
+      (changed ? moved_total : unmoved_total) += 1;
+    }
+    const WalkerBodies::Moved again = bodies.canonicalise_quaternions();  // a fixed point
+    for (int i = 0; i < 2; ++i) ASSERT_FALSE(again.thigh[i] || again.shank[i]) << "step " << step;
+    bodies.set_state(canonical);
+    const WalkerBodyStates restored = bodies.state();
+    ASSERT_TRUE(std::memcmp(&restored, &canonical, sizeof canonical) == 0) << "step " << step;
+  }
+  EXPECT_GT(moved_total, 0);  // both branches were exercised
+  EXPECT_GT(unmoved_total, 0);
+}
+
+}  // namespace
+}  // namespace pdw::ode
