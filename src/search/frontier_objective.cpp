@@ -10,6 +10,7 @@
 #include "analysis/floquet.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
+#include "evolve/walk_period.hpp"
 #include "kneed/from_genes.hpp"
 
 namespace pdw::search {
@@ -28,17 +29,6 @@ int closest_lag(const analysis::GaitSeries& walk, int max_period) {
   for (int k = 2; k <= max_period; ++k)
     if (spread(walk, k) < spread(walk, best)) best = k;
   return best;
-}
-
-// The orbit's own period: the smallest divisor d of k whose d-step image is the orbit's start
-// (P^k's fixed point is also one of P^d when the gait repeats sooner, e.g. a period-1 orbit found
-// on P^2 near its flip).
-int own_period(const std::vector<Eigen::VectorXd>& points, int k, double tolerance) {
-  for (int d = 1; d < k; ++d)
-    if (k % d == 0 && static_cast<int>(points.size()) > d &&
-        (points[static_cast<std::size_t>(d)] - points[0]).cwiseAbs().maxCoeff() <= tolerance)
-      return d;
-  return k;
 }
 
 analysis::AnalysisSettings newton_settings() {
@@ -81,7 +71,7 @@ GaitAtSlope gait_at_slope(const Walker& walker, double slope, const GaitCheckSet
     return g;
   }
   auto points = analysis::orbit_points(map, orbit.fixed_point, lag);
-  g.period = own_period(points, lag, newton.periodicity_tolerance);
+  g.period = evolve::reduced_period(points, lag, newton.periodicity_tolerance);
   if (g.period != lag) {
     orbit = analysis::find_fixed_point(map, orbit.fixed_point, g.period, newton, &jacobian);
     if (!orbit.converged) {
