@@ -46,12 +46,11 @@ TEST(CertifyCommand, TheCertificateIsWrittenAsReturned) {
   EXPECT_EQ(j.at("checks").size(), c.certificate.checks.size());
 }
 
-// A mechanism file has one implementation, the exact model: it is certified by the checks that
-// apply to one model, and the certificate lists those that do not.
-TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
-  const pdw_test::TestFolder dir("pdw-commands-certify-mechanism");
+// The certificate of a walker with one model (shipped file `name`), written into `dir`, with what
+// every such certificate shows: certified by the one-model checks, the others listed, period 1.
+pdw::evolve::Certificate one_model_certificate(const std::string& name, const pdw_test::TestFolder& dir) {
   CertifyRequest r;
-  r.walker.file = pdw_test::walkers + "hsu-chen-kneed.json";
+  r.walker.file = pdw_test::walkers + name;
   r.out = dir.path();
   const auto c = certify(r).certificate;
   EXPECT_TRUE(c.certified) << c.verdict_line();
@@ -59,6 +58,14 @@ TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
   EXPECT_EQ(names_of(c.checks), one_model_checks);
   EXPECT_EQ(names_of(c.not_applicable), one_model_not_applicable);
   EXPECT_EQ(c.exact_period, 1);
+  return c;
+}
+
+// A mechanism file has one implementation, the exact model: it is certified by the checks that
+// apply to one model, and the certificate lists those that do not.
+TEST(CertifyCommand, AMechanismFileIsCertifiedByTheExactModelAlone) {
+  const pdw_test::TestFolder dir("pdw-commands-certify-mechanism");
+  const auto c = one_model_certificate("hsu-chen-kneed.json", dir);
   EXPECT_NEAR(c.exact_max_multiplier, 0.741, 1e-3);  // docs/kneed.md
   EXPECT_LT(c.jacobian_difference, c.settings.jacobian_tolerance);
   EXPECT_EQ(c.tight_period, 1);
@@ -90,15 +97,7 @@ TEST(CertifyCommand, TheJacobianCheckFailsBelowWhatDifferencesCanResolve) {
 // term), and the check can fail when asked for more than central differences resolve.
 TEST(CertifyCommand, TheRimlessWheelIsCertifiedWithItsClosedFormMultiplier) {
   const pdw_test::TestFolder dir("pdw-commands-certify-rimless");
-  CertifyRequest r;
-  r.walker.file = pdw_test::walkers + "rimless-wheel.json";
-  r.out = dir.path();
-  const auto c = certify(r).certificate;
-  EXPECT_TRUE(c.certified) << c.verdict_line();
-  EXPECT_TRUE(c.exact_only);
-  EXPECT_EQ(names_of(c.checks), one_model_checks);
-  EXPECT_EQ(names_of(c.not_applicable), one_model_not_applicable);
-  EXPECT_EQ(c.exact_period, 1);
+  const auto c = one_model_certificate("rimless-wheel.json", dir);
   EXPECT_NEAR(c.exact_max_multiplier, 0.5, 1e-9);
   EXPECT_NEAR(c.jacobian_norm, 0.5, 1e-9);
   EXPECT_EQ(c.tight_period, 1);
@@ -109,7 +108,8 @@ TEST(CertifyCommand, TheRimlessWheelIsCertifiedWithItsClosedFormMultiplier) {
   EXPECT_EQ(j.at("models"), nlohmann::json::array({"rimless_wheel"}));
   EXPECT_NEAR(j.at("exact").at("max_multiplier").get<double>(), 0.5, 1e-9);
 
-  r.out.clear();
+  CertifyRequest r;
+  r.walker.file = pdw_test::walkers + "rimless-wheel.json";
   r.settings.jacobian_tolerance = 1e-13;  // central differences agree to ~6e-11 here
   const auto strict = certify(r).certificate;
   ASSERT_NE(strict.first_failure(), nullptr);
