@@ -5,11 +5,21 @@
 //
 //   pdw_sim_bench [max_time=300] [rounds=3] [only=all|bare|plain|pdw]
 //
-// `only` runs one loop (for callgrind or `perf stat -e instructions`, whose counts the load does
-// not move); its wall figures are then printed alone.
+// The three loops run interleaved, a chunk of steps each in turn, the order reversed every chunk:
+// on a shared machine whose speed drifts (a VM, neighbours' jobs), drift and load then fall on all
+// three alike instead of on whichever ran last.  Each loop is warmed up (its own throwaway run)
+// before timing.  Figures are per step, in thread CPU time (what a neighbour's time slice does not
+// add) and in wall time.  `only` runs one loop alone (for callgrind, whose counts the load does not
+// move).
+#include <time.h>
+
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "sim/ode/walker_bodies.hpp"
@@ -18,7 +28,51 @@
 #include "model/initial_pose.hpp"
 
 using namespace pdw;
-using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// Ground collision + dWorldStep, nothing else: the same bodies, contacts as ODE's dCollide finds
+// them, the same world ERP/CFM as pdw's full steps.
+struct BareLoop {
+  ode::World world;
+  ode::WalkerBodies bodies;
+  double dt;
+  BareLoop(const Walker& w, double dt) : bodies(world, w, ode::ContactSettings{}), dt(dt) {
+    const InitialPose p = initial_pose(w.genes);
+    bodies.set_initial_pose(p.back_leg_angle, p.front_leg_angle, p.hip_height, w.options.initial_push);
+  }
+  void step() {
+    using G = ode::WalkerBodies::FootGround;
+    bodies.add_ground_contacts(world.contacts(), {G::collide, G::collide}, 0.0);
+    dWorldStep(world.id(), dt);
+    dJointGroupEmpty(world.contacts());
+  }
+};
+
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+double wall_seconds() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+struct Timed {
+  double cpu = 0, wall = 0;
+  template <class F>
+  void add(F&& run) {
+    const double c0 = thread_seconds(), w0 = wall_seconds();
+    run();
+    cpu += thread_seconds() - c0;
+    wall += wall_seconds() - w0;
+  }
+};
+
+SimSettings plain_settings(SimSettings s) {
+  s.impact_steps = s.persistent_contacts = false;
+  return s;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const Walker w = pdw_test::slope005_walker();
@@ -32,44 +86,46 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto runs = [&](const char* loop) { return only == "all" || only == loop; };
-  const auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  constexpr long chunk = 2000;  // steps: ~5 ms, long next to a cache's warm-up, short next to drift
+  {  // warm-up: code, ODE's step memory and the CPU's clock, on throwaway runs of each loop
+    BareLoop bare(w, s.dt);
+    SimSettings warm = s;
+    warm.max_time = chunk * s.dt;
+    WalkerSim plain(w, plain_settings(warm)), full(w, warm);
+    for (long i = 0; i < chunk; ++i) bare.step();
+    while (plain.advance()) {}
+    while (full.advance()) {}
+  }
   for (int round = 0; round < rounds; ++round) {
-    double bare = 0, before = 0, full = 0;
+    BareLoop bare(w, s.dt);
+    WalkerSim plain(w, plain_settings(s)), full(w, s);
+    Timed t_bare, t_plain, t_full;
+    for (long done = 0, k = 0; done < steps; done += chunk, ++k) {
+      const long n = std::min(chunk, steps - done);
+      std::array<std::function<void()>, 3> loops{
+          [&] { if (runs("bare")) t_bare.add([&] { for (long i = 0; i < n; ++i) bare.step(); }); },
+          [&] { if (runs("plain")) t_plain.add([&] { for (long i = 0; i < n && plain.advance(); ++i) {} }); },
+          [&] { if (runs("pdw")) t_full.add([&] { for (long i = 0; i < n && full.advance(); ++i) {} }); }};
+      if (k % 2 == 0)
+        for (int j = 0; j < 3; ++j) loops[j]();
+      else
+        for (int j = 2; j >= 0; --j) loops[j]();
+    }
+    const auto us = [&](double seconds) { return 1e6 * seconds / steps; };
     if (runs("bare")) {
-      ode::World world;
-      ode::WalkerBodies bodies(world, w, ode::ContactSettings{});
-      const InitialPose p = initial_pose(w.genes);
-      bodies.set_initial_pose(p.back_leg_angle, p.front_leg_angle, p.hip_height, w.options.initial_push);
-      const auto t0 = Clock::now();
-      for (long i = 0; i < steps; ++i) {
-        using G = ode::WalkerBodies::FootGround;
-        bodies.add_ground_contacts(world.contacts(), {G::collide, G::collide}, 0.0);
-        dWorldStep(world.id(), s.dt);
-        dJointGroupEmpty(world.contacts());
-      }
-      bare = seconds_since(t0);
+      const double z = bare.bodies.hip().z(), z0 = initial_pose(w.genes).hip_height;
+      std::printf("round %d: bare loop %.3f us/step CPU, %.3f wall (hip at %.3f of its start height)\n", round,
+                  us(t_bare.cpu), us(t_bare.wall), z / z0);
     }
-    if (runs("plain")) {
-      SimSettings previous = s;
-      previous.impact_steps = previous.persistent_contacts = false;
-      WalkerSim old(w, previous);
-      const auto t0 = Clock::now();
-      while (old.advance()) {}
-      before = seconds_since(t0);
-      std::printf("round %d: without impact steps/persistent contacts %.2f us/step (%d steps, %d impacts located)\n", round,
-                  1e6 * before / steps, old.steps(), old.located_impacts());
-    }
-    if (runs("pdw")) {
-      WalkerSim sim(w, s);
-      const auto t0 = Clock::now();
-      while (sim.advance()) {}
-      full = seconds_since(t0);
-      std::printf("round %d: pdw loop %.2f us/step (%.0f sim-s per wall-s, %d steps walked, %d impacts located)\n", round,
-                  1e6 * full / steps, s.max_time / full, sim.steps(), sim.located_impacts());
-    }
-    if (runs("bare")) std::printf("round %d: bare loop %.2f us/step\n", round, 1e6 * bare / steps);
+    if (runs("plain"))
+      std::printf("round %d: without impact steps/persistent contacts %.3f us/step CPU, %.3f wall (%d steps, %d impacts located)\n",
+                  round, us(t_plain.cpu), us(t_plain.wall), plain.steps(), plain.located_impacts());
+    if (runs("pdw"))
+      std::printf("round %d: pdw loop %.3f us/step CPU, %.3f wall (%d steps walked, %d impacts located)\n", round,
+                  us(t_full.cpu), us(t_full.wall), full.steps(), full.located_impacts());
     if (only == "all")
-      std::printf("round %d: ratio to bare: pdw %.3f, without %.3f; pdw to without %.3f\n", round, full / bare, before / bare,
-                  full / before);
+      std::printf("round %d: ratio to bare, CPU: pdw %.3f, without %.3f; pdw to without %.3f | wall: pdw %.3f, without %.3f\n",
+                  round, t_full.cpu / t_bare.cpu, t_plain.cpu / t_bare.cpu, t_full.cpu / t_plain.cpu,
+                  t_full.wall / t_bare.wall, t_plain.wall / t_bare.wall);
   }
 }
