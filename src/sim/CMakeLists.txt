@@ -2,6 +2,7 @@ add_library(pdw_sim STATIC
   simulate.cpp
   simulation_thread.cpp
   walker_sim.cpp
+  ode/canonical_quaternion.cpp
   ode/ode_library.cpp
   ode/ode_world.cpp
   ode/walker_bodies.cpp

@@ -2,10 +2,14 @@
 // bit for bit, it reports exactly the bodies it changed (the step loop re-measures only those), and
 // it leaves a state that state() -> set_state() reproduces exactly.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 
+#include "sim/ode/canonical_quaternion.hpp"
 #include "sim/ode/walker_bodies.hpp"
 
 namespace pdw::ode {
@@ -40,6 +44,57 @@ TEST(WalkerBodies, NormalisationIsOdesBitForBit) {
     differed_from_input += !same_bits(odes, q, 4);
   }
   EXPECT_GT(differed_from_input, 100000);  // the comparison saw real renormalisations
+}
+
+// The factor looked up for squared lengths near 1 is the one computed, for every entry of the
+// table and past both of its ends.
+TEST(WalkerBodies, ReciprocalLengthIsOneOverTheSquareRootBitForBit) {
+  const std::int64_t one = std::bit_cast<std::int64_t>(1.0);
+  for (std::int64_t d = -200; d <= 200; ++d) {
+    const double l = std::bit_cast<double>(one + d);
+    const double expected = 1.0 / std::sqrt(l);
+    const double got = reciprocal_length_as_ode(l);
+    ASSERT_TRUE(same_bits(&got, &expected, 1)) << "l = 1 + " << d << " ulps";
+  }
+  for (double l : {1e-300, 0.25, 0.5, 2.0, 3.0, 1e300}) EXPECT_EQ(reciprocal_length_as_ode(l), 1.0 / std::sqrt(l)) << l;
+}
+
+// The fixed point is the one ODE's own normalisation, applied pass after pass with the same
+// nudges, reaches: on quaternions as a step leaves them (within a few ulps of unit length).
+TEST(WalkerBodies, FixedPointIsTheOneOdesNormalisationReaches) {
+  World world;
+  auto reference = [](dQuaternion q) {
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      for (int pass = 0; pass < 4; ++pass) {
+        dQuaternion n;
+        std::memcpy(n, q, sizeof n);
+        dNormalize4(n);
+        if (std::equal(n, n + 4, q)) return;
+        std::memcpy(q, n, sizeof n);
+      }
+      q[attempt % 4] = std::nextafter(q[attempt % 4], 2.0);
+    }
+  };
+  std::mt19937_64 rng(2612);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  int changed = 0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    dQuaternion q;
+    for (auto& x : q) x = normal(rng);
+    dNormalize4(q);
+    for (auto& x : q)
+      for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? 2.0 : -2.0);
+    dQuaternion expected, got;
+    std::memcpy(expected, q, sizeof q);
+    reference(expected);
+    const bool reported = make_fixed_point_of_normalise(q, got);
+    ASSERT_TRUE(same_bits(got, expected, 4)) << "trial " << trial;
+    ASSERT_EQ(reported, !std::equal(q, q + 4, expected)) << "trial " << trial;
+    changed += reported;
+  }
+  EXPECT_GT(changed, 10000);  // both outcomes seen
+  EXPECT_LT(changed, 90000);
 }
 
 TEST(WalkerBodies, CanonicalisingReportsExactlyTheBodiesItChanged) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/leg_pose.hpp"
+#include "sim/ode/canonical_quaternion.hpp"
 #include "sim/ode/walker_mass.hpp"
 
 namespace pdw::ode {
@@ -243,49 +244,13 @@ void WalkerBodies::set_state(const WalkerBodyStates& s) {
   }
 }
 
-namespace {
-// ODE's dNormalize4 (dxSafeNormalize4 in its odemath.cpp) written out: the same operations in the
-// same order, so the same bits (a test compares the two), without a library call per pass.  A
-// quaternion with no length is left to ODE, which reports it.
-void normalise_as_ode(dQuaternion q) {
-  const double l = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-  if (!(l > 0.0)) {
-    dNormalize4(q);
-    return;
-  }
-  const double r = 1.0 / std::sqrt(l);
-  for (int k = 0; k < 4; ++k) q[k] *= r;
-}
-
-// A quaternion that ODE's own normalisation leaves unchanged, as close to q as rounding allows.
-// Renormalising usually reaches one within two passes; where it cycles, nudging by an ulp breaks
-// the cycle.  The rotation moves by ~1e-16 rad, far below anything the simulation resolves.
-void make_fixed_point_of_normalise(dQuaternion q) {
-  for (int attempt = 0; attempt < 16; ++attempt) {
-    for (int pass = 0; pass < 4; ++pass) {
-      dQuaternion n;
-      std::copy_n(q, 4, n);
-      normalise_as_ode(n);
-      if (std::equal(n, n + 4, q)) return;
-      std::copy_n(n, 4, q);
-    }
-    q[attempt % 4] = std::nextafter(q[attempt % 4], 2.0);
-  }
-}
-}  // namespace
-
-void normalise_quaternion_as_ode(dQuaternion q) { normalise_as_ode(q); }
-
 WalkerBodies::Moved WalkerBodies::canonicalise_quaternions() {
   Moved moved{};
   for (int i = 0; i < 2; ++i) {
     const dBodyID bodies[2] = {legs_[i].thigh, legs_[i].shank};
     for (int b = 0; b < 2; ++b) {
-      const dReal* current = dBodyGetQuaternion(bodies[b]);
       dQuaternion q;
-      std::copy_n(current, 4, q);
-      make_fixed_point_of_normalise(q);
-      if (std::equal(q, q + 4, current)) continue;
+      if (!make_fixed_point_of_normalise(arrays_[2 * i + b].quaternion, q)) continue;
       dBodySetQuaternion(bodies[b], q);
       (b == 0 ? moved.thigh : moved.shank)[i] = true;
     }

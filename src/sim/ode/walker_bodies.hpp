@@ -28,10 +28,6 @@ struct ContactSettings {
   double coulomb_friction = 1000.0;  // > 0: Coulomb's coefficient; 0: unbounded friction (SimSettings)
 };
 
-// ODE's quaternion normalisation (dNormalize4) as canonicalise_quaternions computes it; for the
-// test that the two agree bit for bit.
-void normalise_quaternion_as_ode(dQuaternion q);
-
 class WalkerBodies {
  public:
   WalkerBodies(World& world, const Walker& walker, const ContactSettings& contact);
