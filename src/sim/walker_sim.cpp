@@ -124,8 +124,15 @@ struct WalkerSim::Impl {
 
   // What the step loop asks of the bodies after every integration, asked once (a knee's flexion
   // rate, needed only at a stop, is asked of the bodies where it is needed: flexion_rate()).
+  //
+  // A straight knee's flexion is read only to ask whether it has opened past knee_clearance
+  // (knee_opens): where the bodies' relative rotation already says it has not, ODE's hinge angle
+  // (a square root and an atan2, ~0.6 % of a step's time each) is not asked and `flexion_measured`
+  // is false: for 1.2 of the 2 knees a step in a walk (docs/results/benchmarks.md).  A bent knee's flexion, which the impact location and the events
+  // read, is always ODE's own value (measure_flexion when a knee turns bent).
   struct Probe {
     std::array<double, 2> depth{}, flexion{};
+    std::array<bool, 2> flexion_measured{};
   } probe;
   struct Armed {
     std::array<bool, 2> foot{false, false};
@@ -234,8 +241,14 @@ struct WalkerSim::Impl {
   void measure() {
     for (int i = 0; i < 2; ++i) {
       probe.depth[i] = bodies.foot_depth(i);
-      probe.flexion[i] = bodies.knee_flexion(i);
+      probe.flexion_measured[i] = false;
+      if (state.knee_bent[i] || !bodies.knee_surely_within(i, knee_clearance)) measure_flexion(i);
     }
+  }
+  void measure_flexion(int i) {
+    if (probe.flexion_measured[i]) return;
+    probe.flexion[i] = bodies.knee_flexion(i);
+    probe.flexion_measured[i] = true;
   }
   // Of the state the probe was measured on: every measure() follows the change of state it probes.
   double flexion_rate(int i) const { return bodies.knee_flexion_rate(i); }
@@ -327,7 +340,7 @@ struct WalkerSim::Impl {
   // 1e-6 at dt 0.001, shrinking as dt^2.
   double hold_rate() const { return hold_rate_per_dt * settings.dt; }
   bool knee_opens(int i) const {
-    if (probe.flexion[i] > knee_clearance) return true;
+    if (probe.flexion_measured[i] && probe.flexion[i] > knee_clearance) return true;  // unmeasured: within it
     return settings.persistent_contacts && !state.knee_locked[i] && flexion_rate(i) > hold_rate();
   }
 
@@ -363,6 +376,7 @@ struct WalkerSim::Impl {
     const double flexion = probe.flexion[i];
     if (!state.knee_bent[i] && knee_opens(i)) {
       state.knee_bent[i] = true;
+      measure_flexion(i);
     } else if (state.knee_bent[i] && !unlocated.knee[i] &&
                (flexion <= 0.0 || (after_impact && flexion <= knee_clearance && flexion_rate(i) <= release_speed))) {
       state.knee_bent[i] = false;
@@ -617,7 +631,10 @@ struct WalkerSim::Impl {
       state.foot_down[sw] = false;
       state.foot_cleared[sw] = probe.depth[sw] < 0.0;
     }
-    for (int i = 0; i < 2; ++i) state.knee_bent[i] = knee_opens(i);
+    for (int i = 0; i < 2; ++i) {
+      state.knee_bent[i] = knee_opens(i);
+      if (state.knee_bent[i]) measure_flexion(i);
+    }
     sync_knee_stops();
     state.last_heel_strike_time = state.time;
   }

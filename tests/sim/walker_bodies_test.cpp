@@ -125,5 +125,59 @@ TEST(WalkerBodies, CanonicalisingReportsExactlyTheBodiesItChanged) {
   EXPECT_GT(unmoved_total, 0);
 }
 
+TEST(WalkerBodies, RelativeRotationIsOdesQuaternionProduct) {
+  std::mt19937_64 rng(2627);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 10000; ++trial) {
+    dQuaternion a, b, ours, odes;
+    for (auto* q : {&a, &b}) {
+      for (auto& x : *q) x = normal(rng);
+      dNormalize4(*q);
+    }
+    relative_rotation(a, b, ours);
+    dQMultiply1(odes, a, b);
+    for (int k = 0; k < 4; ++k) ASSERT_NEAR(ours[k], odes[k], 1e-15) << "trial " << trial << ", component " << k;
+  }
+}
+
+// The straight-knee guard's shortcut: where it says a knee is within a band, ODE's hinge angle
+// is; and it says so for every knee well inside the band (else it saves nothing).  Planar states
+// and states tumbled out of the plane (where the relative rotation's cross terms count).  Flexions from
+// 1e-10 to 1e-4 either way, thighs anywhere in a step's range, both legs.
+TEST(WalkerBodies, KneeSurelyWithinAgreesWithOdesHingeAngle) {
+  World world;
+  const Walker walker;
+  WalkerBodies bodies(world, walker, ContactSettings{});
+  std::mt19937_64 rng(2626);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0), exponent(-10.0, -4.0), rate(-2.0, 2.0);
+  int within = 0, outside = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    auto flexion = [&] { return (trial % 2 == 0 ? 1.0 : -1.0) * std::pow(10.0, exponent(rng)); };
+    const std::array<double, 8> c{angle(rng), flexion(), angle(rng), flexion(), rate(rng), rate(rng), rate(rng), rate(rng)};
+    const std::array<double, 8> still{c[0], c[1], c[2], c[3], 0, 0, 0, 0};
+    bodies.set_planar_state(trial % 3 == 0 ? 1 : 0, angle(rng), trial % 20 != 0 ? c : still);
+    if (trial % 20 == 0) {  // out of the plane: the legs tumbled about axes across the knees', knees kept
+      for (int leg = 0; leg < 2; ++leg) dBodySetAngularVel(bodies.thigh_body(leg), 0.0, 10 * rate(rng), 10 * rate(rng));
+      for (int k = 0; k < 20; ++k) dWorldStep(world.id(), 1e-3);
+    }
+    for (int leg = 0; leg < 2; ++leg) {
+      const double exact = bodies.knee_flexion(leg);
+      for (double band : {1e-6, 1e-7}) {
+        const bool surely = bodies.knee_surely_within(leg, band);
+        // It draws its line at half the band (2·|v| / |w| is the angle to ~1e-12 there): safe on
+        // one side, and on the other it leaves nothing to ODE that it could have decided.
+        if (surely) {
+          ASSERT_LT(std::abs(exact), 0.55 * band) << "trial " << trial << ", leg " << leg;
+        } else {
+          ASSERT_GT(std::abs(exact), 0.45 * band) << "trial " << trial << ", leg " << leg;
+        }
+        (surely ? within : outside) += 1;
+      }
+    }
+  }
+  EXPECT_GT(within, 10000);
+  EXPECT_GT(outside, 10000);
+}
+
 }  // namespace
 }  // namespace pdw::ode

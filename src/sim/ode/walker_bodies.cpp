@@ -297,6 +297,24 @@ Eigen::Vector3d WalkerBodies::foot_lowest_point(int leg) const {
 // ODE's own hinge angle, which its stop acts on: locating a knee strike on any other measure of
 // flexion would leave the stop engaging a little before or after the located instant.
 double WalkerBodies::knee_flexion(int leg) const { return dJointGetHingeAngle(legs_[leg].knee); }
+// ODE's hinge angle is 2·atan2(|v|, ±w) of the relative rotation (w, v) = conj(q_thigh)·q_shank
+// (times the conjugate of the rotation at creation, the identity: the legs are built straight),
+// wrapped to (−π, π]: its size is at most 2·|v| / |w|.  Asking for 4·|v| / |w| < band leaves a
+// factor 2 against rounding here and in ODE (~1e-16 against bands of ~1e-6).
+bool WalkerBodies::knee_surely_within(int leg, double band) const {
+  dQuaternion r;
+  relative_rotation(arrays_[2 * leg].quaternion, arrays_[2 * leg + 1].quaternion, r);
+  const double v2 = r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+  return 16.0 * v2 < band * band * r[0] * r[0];
+}
+
+void relative_rotation(const dReal* a, const dReal* b, dQuaternion r) {
+  r[0] = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  r[1] = a[0] * b[1] - b[0] * a[1] - (a[2] * b[3] - a[3] * b[2]);
+  r[2] = a[0] * b[2] - b[0] * a[2] - (a[3] * b[1] - a[1] * b[3]);
+  r[3] = a[0] * b[3] - b[0] * a[3] - (a[1] * b[2] - a[2] * b[1]);
+}
+
 double WalkerBodies::knee_flexion_rate(int leg) const { return dJointGetHingeAngleRate(legs_[leg].knee); }
 double WalkerBodies::knee_flexion_geometric(int leg) const { return thigh_angle(leg) - shank_angle(leg); }
 double WalkerBodies::thigh_angle(int leg) const { return angle_about_x(legs_[leg].thigh); }

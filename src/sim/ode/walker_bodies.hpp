@@ -28,6 +28,9 @@ struct ContactSettings {
   double coulomb_friction = 1000.0;  // > 0: Coulomb's coefficient; 0: unbounded friction (SimSettings)
 };
 
+// conj(a)·b, the rotation from a to b, inline (ODE's dQMultiply1 to rounding: a test compares).
+void relative_rotation(const dReal* a, const dReal* b, dQuaternion r);
+
 class WalkerBodies {
  public:
   WalkerBodies(World& world, const Walker& walker, const ContactSettings& contact);
@@ -74,6 +77,10 @@ class WalkerBodies {
   Eigen::Vector3d foot_lowest_point(int leg) const;
   double knee_flexion(int leg) const;       // 0 at the stop, > 0 bent
   double knee_flexion_rate(int leg) const;
+  // True when |knee_flexion(leg)| is certainly below `band` (> 0, small), decided from the two
+  // bodies' relative rotation without the hinge angle's square root and atan2; false when it may
+  // not be.  For the guards that only ask whether a straight knee has opened past a band.
+  bool knee_surely_within(int leg, double band) const;
   double knee_flexion_geometric(int leg) const;  // thigh angle − shank angle (a test oracle)
   double thigh_angle(int leg) const;        // to the slope normal, + = forward
   double thigh_rate(int leg) const;
