@@ -147,6 +147,12 @@ struct WalkerSim::Impl {
   int released_foot = -1;  // a foot whose contact has no friction in the impulse step (apply_impact)
   int trailing_foot = -1;  // the stance foot of the heel strike being applied
   bool struck_heel = false;  // a heel strike happened in this advance
+  // Whether state() -> set_state() gives back the bodies' state exactly, rotation matrices included
+  // (planar_at_start): the quaternions are canonical (end_step), and no rotation matrix is still
+  // the one a placement gave (set_initial_pose, set_planar_state: ODE keeps it beside a quaternion
+  // it does not rebuild it from) rather than the one a step rebuilt from the quaternion.
+  bool canonical = false, rotations_from_placement = true;
+  bool restorable() const { return canonical && !rotations_from_placement; }
 
   Impl(const Walker& w, const SimSettings& s)
       : walker(w), settings(s), contact{.coulomb_friction = s.coulomb_friction}, bodies(world, w, contact) {
@@ -233,6 +239,7 @@ struct WalkerSim::Impl {
     const StepKind kind = impact ? StepKind::impact : settle ? StepKind::settle : partial ? StepKind::partial : StepKind::full;
     box_contacts += bodies.add_ground_contacts(world.contacts(), foot_ground(kind), depth_rate) > 0 ? 1 : 0;
     dWorldStep(world.id(), h);
+    canonical = rotations_from_placement = false;  // every rotation matrix rebuilt from its quaternion
     dJointGroupEmpty(world.contacts());
     if (partial) sync_knee_stops();
     measure();
@@ -314,7 +321,7 @@ struct WalkerSim::Impl {
   Probe placed_probe() {
     const ode::WalkerBodyStates raw = bodies.state();
     const Probe kept = probe;
-    bodies.set_planar_state(state.stance_leg, bodies.foot_lowest_point(state.stance_leg).y(), full_state());
+    place(bodies.foot_lowest_point(state.stance_leg).y(), full_state());
     measure();
     const Probe placed = probe;
     bodies.set_state(raw);
@@ -430,13 +437,20 @@ struct WalkerSim::Impl {
 
   // Locating an impact inside the step: on the interpolant between its ends, or by shortened steps.
 
+  // The bodies placed exactly on the planar mechanism: stance foot's lowest point at y, full state c.
+  void place(double contact_y, const std::array<double, full_state_size>& c) {
+    bodies.set_planar_state(state.stance_leg, contact_y, c);
+    canonical = false;
+    rotations_from_placement = true;
+  }
+
   Planar planar() const { return {full_state(), bodies.foot_lowest_point(state.stance_leg).y()}; }
 
   // The bodies placed exactly on the planar mechanism at time t into a step of length h from a
   // to b (hermite_between).
   void place_between(const Planar& a, const Planar& b, double h, double t) {
     const Planar p = hermite_between(a, b, h, t, walker.genes.sphere_radius);
-    bodies.set_planar_state(state.stance_leg, p.contact_y, p.q);
+    place(p.contact_y, p.q);
   }
 
   // Advances by `remaining` or less: up to the start of the first new impact inside it.  With
@@ -452,17 +466,35 @@ struct WalkerSim::Impl {
     const ode::WalkerBodyStates start = bodies.state();
     const double over_start = overshoot(a);
     const bool interpolate = interpolate_impacts();
-    const Planar from = interpolate ? planar() : Planar{};
+    std::optional<Planar> from;
+    if (interpolate && !restorable()) from = planar();
     integrate(remaining);
     const double over_end = overshoot(a);
     // Placing the bodies on the mechanism moves a foot by the joints' drift and the stance foot's
     // hover (~1e-7): whether an impact happened in this step is decided on the placed states, so
     // the decision agrees with the interpolant on both sides of every step boundary.
     if (interpolate && over_end > -placement_margin) {
-      if (const auto h = locate_on_interpolant(a, from, remaining)) return *h;
+      if (!from) from = planar_at_start(start, remaining);
+      if (const auto h = locate_on_interpolant(a, *from, remaining)) return *h;
     }
     if (!settings.locate_impacts || over_end < 0.0) return remaining;
     return locate_by_shortened_step(a, start, over_start, remaining, interpolate ? std::nullopt : std::optional(over_end));
+  }
+
+  // The planar state at the start of the step of length h just taken from `start`, and the bodies
+  // back at its end.  Only steps that end near an impact need it (a few in a stride), and it costs
+  // ~3 % of a step (two hinge angles, two thigh angles, their rates), so a step from a restorable()
+  // start takes it by going back and taking the step again; from any other start it is taken
+  // before the step.  Both ways give the same bits: set_state restores such a start exactly, and
+  // ODE's step is a function of the bodies' state, the joints and the world's settings alone (no
+  // warm start; a test takes 3,000 steps twice each).
+  Planar planar_at_start(const ode::WalkerBodyStates& start, double h) {
+    bodies.set_state(start);
+    const Planar p = planar();
+    const int counted = box_contacts;
+    integrate(h);
+    box_contacts = counted;
+    return p;
   }
 
   // The impact's instant on the interpolant between the step's ends (the bodies placed there), or
@@ -621,7 +653,7 @@ struct WalkerSim::Impl {
   // being pushed out.
   void place_on_full_state(const std::array<double, full_state_size>& c) {
     const double contact_y = bodies.foot_lowest_point(state.stance_leg).y();
-    bodies.set_planar_state(state.stance_leg, contact_y, c);
+    place(contact_y, c);
     bodies.canonicalise_quaternions();
     measure();
     const int sw = 1 - state.stance_leg;
@@ -662,6 +694,7 @@ struct WalkerSim::Impl {
     if (struck_heel && settings.impact_steps && settings.persistent_contacts) place_on_full_state(full_state());
     struck_heel = false;
     measure_guards(bodies.canonicalise_quaternions());  // of the canonical state, as a restored run would measure it
+    canonical = true;
     judge();
   }
 
@@ -792,6 +825,7 @@ SimState WalkerSim::capture() const {
 void WalkerSim::restore(const SimState& state) {
   impl_->state = state;
   impl_->bodies.set_state(state.bodies);
+  impl_->canonical = false;  // not known of a state from outside: the next step measures its start first
   impl_->sync_knee_stops();
   impl_->measure();
   impl_->done = false;

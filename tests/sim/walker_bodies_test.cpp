@@ -125,6 +125,44 @@ TEST(WalkerBodies, CanonicalisingReportsExactlyTheBodiesItChanged) {
   EXPECT_GT(unmoved_total, 0);
 }
 
+// The step loop takes the planar state at a step's start only when the step ends near an impact,
+// by going back to the start and taking the step again (WalkerSim's planar_at_start): that rests
+// on a step from a restored canonical state being the same step, bit for bit, rotation matrices
+// included.  A walker standing and falling onto its feet and boxes: contacts made each step.
+TEST(WalkerBodies, AStepTakenAgainFromARestoredStartIsTheSameStep) {
+  World world;
+  const Walker walker;
+  WalkerBodies bodies(world, walker, ContactSettings{});
+  bodies.set_initial_pose(-0.3, 0.3, walker.genes.thigh_length + walker.genes.shank_length + walker.genes.sphere_radius, 0.5);
+  using G = WalkerBodies::FootGround;
+  auto step = [&] {
+    bodies.add_ground_contacts(world.contacts(), {G::collide, G::collide}, 0.0);
+    dWorldStep(world.id(), 0.001);
+    dJointGroupEmpty(world.contacts());
+  };
+  auto rotations = [&] {
+    std::array<double, 4 * 12> R{};
+    for (int leg = 0; leg < 2; ++leg) {
+      std::memcpy(&R[24 * leg], dBodyGetRotation(bodies.thigh_body(leg)), 12 * sizeof(double));
+      R[24 * leg + 12] = bodies.shank_angle(leg);  // the shank's matrix, as far as the loop reads it
+    }
+    return R;
+  };
+  for (int n = 0; n < 3000; ++n) {
+    step();  // once the placed start's own matrices are gone
+    bodies.canonicalise_quaternions();
+    const WalkerBodyStates start = bodies.state();
+    step();
+    const WalkerBodyStates first = bodies.state();
+    const auto first_rotations = rotations();
+    bodies.set_state(start);
+    step();
+    const WalkerBodyStates again = bodies.state();
+    ASSERT_TRUE(std::memcmp(&first, &again, sizeof first) == 0) << "step " << n;
+    ASSERT_TRUE(first_rotations == rotations()) << "step " << n;
+  }
+}
+
 TEST(WalkerBodies, RelativeRotationIsOdesQuaternionProduct) {
   std::mt19937_64 rng(2627);
   std::normal_distribution<double> normal;
