@@ -92,9 +92,9 @@ int main(int argc, char** argv) {
     SimSettings warm = s;
     warm.max_time = chunk * s.dt;
     WalkerSim plain(w, plain_settings(warm)), full(w, warm);
-    for (long i = 0; i < chunk; ++i) bare.step();
-    while (plain.advance()) {}
-    while (full.advance()) {}
+    for (long i = 0; i < chunk && runs("bare"); ++i) bare.step();
+    while (runs("plain") && plain.advance()) {}
+    while (runs("pdw") && full.advance()) {}
   }
   for (int round = 0; round < rounds; ++round) {
     BareLoop bare(w, s.dt);
