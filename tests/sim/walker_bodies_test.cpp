@@ -17,6 +17,13 @@ namespace {
 
 bool same_bits(const dReal* a, const dReal* b, int n) { return std::memcmp(a, b, n * sizeof(dReal)) == 0; }
 
+// Each component moved by a random number of ulps: a quaternion as a step leaves it, off unit
+// length in its last bits.
+void move_by_ulps(dQuaternion q, std::mt19937_64& rng, std::uniform_int_distribution<int>& ulps) {
+  for (int c = 0; c < 4; ++c)
+    for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1) q[c] = std::nextafter(q[c], k > 0 ? 2.0 : -2.0);
+}
+
 TEST(WalkerBodies, NormalisationIsOdesBitForBit) {
   World world;  // initialises ODE
   std::mt19937_64 rng(26);
@@ -28,10 +35,8 @@ TEST(WalkerBodies, NormalisationIsOdesBitForBit) {
     for (auto& x : q) x = normal(rng);
     if (trial % 2 == 0) {  // near unit length, as after a step: where the last bits decide
       const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      for (auto& x : q) {
-        x /= l;
-        for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? 2.0 : -2.0);
-      }
+      for (auto& x : q) x /= l;
+      move_by_ulps(q, rng, ulps);
     } else {
       for (auto& x : q) x *= std::exp2(trial % 40 - 20);
     }
@@ -83,8 +88,7 @@ TEST(WalkerBodies, FixedPointIsTheOneOdesNormalisationReaches) {
     dQuaternion q;
     for (auto& x : q) x = normal(rng);
     dNormalize4(q);
-    for (auto& x : q)
-      for (int k = ulps(rng); k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? 2.0 : -2.0);
+    move_by_ulps(q, rng, ulps);
     dQuaternion expected, got;
     std::memcpy(expected, q, sizeof q);
     reference(expected);
