@@ -2,8 +2,8 @@
 # OSMesa enters only in osmesa_context.cpp and gl_renderer.cpp.  Link -lOSMesa alone (PkgConfig::OSMESA),
 # never OpenGL::GL as well: with both, every glGetString returns NULL and nothing draws.
 # Without OSMesa the no-op renderer is built instead, so everything still links and tests.
-if(NOT TARGET PkgConfig::LIBAV)
-  message(STATUS "pdw_render: libav* not found, render/video skipped")
+if(NOT TARGET PkgConfig::LIBAV OR NOT TARGET pdw_libyuv)
+  message(STATUS "pdw_render: libav* or libyuv not found, render/video skipped")
   return()
 endif()
 
@@ -25,7 +25,7 @@ endif()
 
 add_library(pdw_render STATIC ${PDW_RENDER_SOURCES})
 target_include_directories(pdw_render PUBLIC ${PDW_SOURCE_ROOT})
-target_link_libraries(pdw_render PUBLIC pdw_core PRIVATE PkgConfig::LIBAV Threads::Threads)
+target_link_libraries(pdw_render PUBLIC pdw_core PRIVATE PkgConfig::LIBAV pdw_libyuv Threads::Threads)
 if(TARGET PkgConfig::OSMESA)
   target_link_libraries(pdw_render PRIVATE PkgConfig::OSMESA)
   target_compile_definitions(pdw_render PUBLIC PDW_RENDER_DRAWS=1)

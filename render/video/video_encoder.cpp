@@ -6,8 +6,8 @@ extern "C" {
 #include <libavutil/error.h>
 #include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
+#include <libyuv/convert.h>
 
 #include <optional>
 #include <stdexcept>
@@ -40,7 +40,6 @@ struct VideoEncoder::Impl {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
   AVStream* stream = nullptr;
-  SwsContext* sws = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   long frames = 0;
@@ -73,7 +72,6 @@ struct VideoEncoder::Impl {
   ~Impl() {
     av_packet_free(&packet);
     av_frame_free(&frame);
-    sws_freeContext(sws);
     avcodec_free_context(&codec);
     if (format) {
       if (file_open) avio_closep(&format->pb);
@@ -108,9 +106,12 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const EncoderSetti
   m.codec->pix_fmt = AV_PIX_FMT_YUV420P;
   m.codec->thread_count = s.threads;
   m.codec->color_range = AVCOL_RANGE_MPEG;
-  m.codec->colorspace = AVCOL_SPC_SMPTE170M;  // what swscale's default RGB->YUV coefficients are
+  // What libyuv's RGBA -> I420 produces: BT.601 coefficients, limited range, each chroma sample the
+  // mean of a 2x2 block of pixels (so sited at the block's centre).
+  m.codec->colorspace = AVCOL_SPC_SMPTE170M;
   m.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   m.codec->color_trc = AVCOL_TRC_SMPTE170M;
+  m.codec->chroma_sample_location = AVCHROMA_LOC_CENTER;
   AVDictionary* options = nullptr;
   av_dict_set(&options, "preset", s.preset.c_str(), 0);
   av_dict_set(&options, "crf", std::to_string(s.crf).c_str(), 0);
@@ -152,9 +153,6 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, const EncoderSetti
   av_dict_free(&mux);
   if (r < 0) m.fail("cannot write the mp4 header", r);
 
-  m.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height, AV_PIX_FMT_YUV420P,
-                         SWS_BILINEAR | SWS_FULL_CHR_H_INP, nullptr, nullptr, nullptr);
-  if (!m.sws) m.fail("swscale cannot convert RGBA to yuv420p", 0);
   m.frame = av_frame_alloc();
   m.frame->format = AV_PIX_FMT_YUV420P;
   m.frame->width = s.width;
@@ -171,9 +169,12 @@ void VideoEncoder::add_frame(const std::uint8_t* rgba) {
   if (m.finished) m.fail("add_frame after finish", 0);
   int r = av_frame_make_writable(m.frame);
   if (r < 0) m.fail("frame not writable", r);
-  const std::uint8_t* src[1] = {rgba};
-  const int stride[1] = {4 * m.settings.width};
-  sws_scale(m.sws, src, stride, 0, m.settings.height, m.frame->data, m.frame->linesize);
+  // libyuv names formats by the 32-bit word, little-endian: its "ABGR" is the bytes R, G, B, A.
+  // A quarter of swscale's CPU time for the same frame (docs/results/benchmarks.md, 2026-12-24).
+  r = libyuv::ABGRToI420(rgba, 4 * m.settings.width, m.frame->data[0], m.frame->linesize[0], m.frame->data[1],
+                         m.frame->linesize[1], m.frame->data[2], m.frame->linesize[2], m.settings.width,
+                         m.settings.height);
+  if (r != 0) m.fail("libyuv cannot convert the RGBA frame to yuv420p", 0);
   m.frame->pts = m.frames++;
   r = avcodec_send_frame(m.codec, m.frame);
   if (r < 0) m.fail("libx264 refused a frame", r);

@@ -1,5 +1,5 @@
 #pragma once
-// H.264 MP4 writing in-process with libavcodec/libavformat/libswscale (libx264, yuv420p,
+// H.264 MP4 writing in-process with libavcodec/libavformat (libx264, yuv420p converted by libyuv,
 // +faststart so browsers can play before the whole file arrives).  The file appears under its
 // final name only when finish() succeeds; until then it lives under a temporary name beside it,
 // removed if the encoder is destroyed unfinished.

@@ -29,6 +29,10 @@ Mp4Probe probe_mp4(const std::filesystem::path& path, bool keep_frames) {
   out.pix_fmt = av_get_pix_fmt_name(AVPixelFormat(st->codecpar->format));
   out.fps = av_q2d(st->avg_frame_rate);
   out.duration = st->duration * av_q2d(st->time_base);
+  auto name = [](const char* n) { return std::string(n ? n : "unknown"); };
+  out.color_space = name(av_color_space_name(st->codecpar->color_space));
+  out.color_range = name(av_color_range_name(st->codecpar->color_range));
+  out.chroma_location = name(av_chroma_location_name(st->codecpar->chroma_location));
   AVCodecContext* ctx = avcodec_alloc_context3(dec);
   avcodec_parameters_to_context(ctx, st->codecpar);
   avcodec_open2(ctx, dec, nullptr);

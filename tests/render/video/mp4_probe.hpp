@@ -17,6 +17,7 @@ struct Mp4Probe {
   long decoded_frames = 0;  // frames actually decoded, not the container's claim
   double duration = 0.0;    // seconds, from the stream (frames / fps for a correct file)
   double fps = 0.0;
+  std::string color_space, color_range, chroma_location;  // the stream's tags, e.g. "smpte170m", "tv", "center"
   std::map<std::string, std::string> metadata;
   std::vector<Image> frames;  // decoded frames as RGBA, when asked for
 };

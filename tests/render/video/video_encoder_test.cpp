@@ -56,6 +56,36 @@ TEST(VideoEncoder, WritesPlayableH264WithTheExactFrameCountSizeAndDuration) {
   EXPECT_EQ(probe.metadata.at("pdw_steps"), "3");
 }
 
+// The RGBA -> yuv420p conversion keeps each colour (channel order, BT.601 coefficients, limited
+// range: a swapped R and B moves the coloured blocks by 40 levels or more, full-range coding by 4 to 10),
+// and the stream's tags say how it was coded.  Flat 16x16 blocks, so chroma subsampling is exact.
+TEST(VideoEncoder, ColoursSurviveTheRoundTripAndTheTagsSayHowTheyWereCoded) {
+  const Folder folder("pdw-render-test-colours");
+  const fs::path out = folder.path() / "colours.mp4";
+  const std::uint8_t colours[4][3] = {{200, 60, 40}, {50, 160, 90}, {60, 80, 200}, {128, 128, 128}};
+  const int w = 64, h = 16;
+  std::vector<std::uint8_t> px(std::size_t(w) * h * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = px.data() + (std::size_t(y) * w + x) * 4;
+      for (int k = 0; k < 3; ++k) p[k] = colours[x / 16][k];
+      p[3] = 255;
+    }
+  {
+    VideoEncoder enc(out, {w, h, 30.0, "ultrafast", 0}, {});  // crf 0: lossless, only the conversion's error
+    for (int i = 0; i < 3; ++i) enc.add_frame(px.data());
+    enc.finish();
+  }
+  const auto probe = testing::probe_mp4(out, true);
+  EXPECT_EQ(probe.color_space, "smpte170m");
+  EXPECT_EQ(probe.color_range, "tv");
+  EXPECT_EQ(probe.chroma_location, "center");
+  ASSERT_EQ(probe.frames.size(), 3u);
+  for (int b = 0; b < 4; ++b)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(int(probe.frames[2].pixel(16 * b + 8, 8)[k]), int(colours[b][k]), 3) << "block " << b << " channel " << k;
+}
+
 // A name with a colon is a file, not a libav URL ("x:y.mp4" was "Protocol not found"), and a link
 // planted under the partial file's name is removed, never written through: its target keeps its
 // content, and the video lands under its own name.
