@@ -54,36 +54,38 @@ void main() {
 )";
 
 // The ground, lit by u_lit (the plane's diffuse term, or ambient only where in shadow).  Stripe
-// coordinates and eye depth are affine in the world position, so the vertex shader computes them
-// and perspective-correct interpolation keeps them exact per pixel; the fragment shader only
-// antialiases the stripes and fogs by depth (llvmpipe spends most of a frame here).
+// coordinates and the fog coordinate (eye depth scaled to 0 at the fog's start and 1 at its end)
+// are affine in the world position, so the vertex shader computes them and perspective-correct
+// interpolation keeps them exact per pixel; the fragment shader only antialiases the stripes and
+// clamps the fog (llvmpipe spends most of a frame here; the fog's division moved to the vertices
+// took ~2 % off a 720p frame's render CPU, docs/results/benchmarks.md).
 const char* const kGroundVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 uniform mat4 u_model;
 uniform mat4 u_view_proj;
 uniform mat4 u_view;
 uniform float u_stripe;
+uniform float u_fog_start;
+uniform float u_fog_length;
 out vec2 v_stripe;
-out float v_depth;
+out float v_fog;
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
   // x: half a stripe period along the slope; y: lines along the slope every two stripes.
   v_stripe = vec2(0.5 * w.y / u_stripe, 0.5 * w.x / u_stripe + 0.5);
-  v_depth = -(u_view * w).z;
+  v_fog = (-(u_view * w).z - u_fog_start) / u_fog_length;
   gl_Position = u_view_proj * w;
 }
 )";
 
 const char* const kGroundShader = R"(#version 330 core
 in vec2 v_stripe;
-in float v_depth;
+in float v_fog;
 out vec4 o_colour;
 uniform float u_lit;
 uniform vec3 u_ground_a;
 uniform vec3 u_ground_b;
 uniform vec3 u_background;
-uniform float u_fog_start;
-uniform float u_fog_length;
 void main() {
   float tri = abs(fract(v_stripe.x) * 2.0 - 1.0);
   float a = clamp((tri - 0.5) / max(2.0 * fwidth(tri), 1e-4) + 0.5, 0.0, 1.0);
@@ -91,7 +93,7 @@ void main() {
   float lx = abs(fract(v_stripe.y) - 0.5);
   float line = 1.0 - clamp(lx / max(1.5 * fwidth(v_stripe.y), 1e-4), 0.0, 1.0);
   c *= (1.0 - 0.18 * line) * u_lit;
-  float fog = clamp((v_depth - u_fog_start) / u_fog_length, 0.0, 1.0);
+  float fog = clamp(v_fog, 0.0, 1.0);
   o_colour = vec4(mix(c, u_background, fog), 1.0);
 }
 )";
