@@ -1,7 +1,7 @@
 # The MPI benchmark's pieces (scripts/bench-mpi runs them): the real walker's evaluation times
 # (mpi_evaluation_times), what a job costs beyond its evaluation over MPI (mpi_overhead),
 # and the scaling model over those figures (mpi_scaling_model).
-add_executable(mpi_evaluation_times evaluation_times.cpp)
+add_executable(mpi_evaluation_times evaluation_times.cpp breeding_dependencies.cpp)
 target_link_libraries(mpi_evaluation_times PRIVATE pdw_evolve pdw_io)
 add_executable(mpi_scaling_model scaling_model.cpp)
 target_link_libraries(mpi_scaling_model PRIVATE pdw_ga)

@@ -16,6 +16,11 @@
 // prediction) and with the bound no order passes: a batch lasts at least its longest job and at
 // least its work / P.  Where the bound is below 100 % one evaluation outlasts the rest of its batch
 // on the other ranks: only splitting it or overlapping generations lifts it (docs/mpi.md).
+//
+// With DIR/dependencies.csv (mpi_evaluation_times writes it) the same table gains the pipelined
+// schedule: breeding across generations, each child of generation g + 1 free to start on an idle
+// worker once its tournament contestants in g are evaluated (one generation ahead, readiest
+// by hint first), g + 1's batch otherwise as today.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,11 +38,40 @@
 
 namespace {
 
+// needs[b][k]: the start positions in batch b − 1 that job k of batch b waits for; none: all of them.
+using Needs = std::vector<std::vector<std::optional<std::vector<std::size_t>>>>;
+
 struct Measured {
   std::vector<std::vector<double>> batches;  // seconds of each job, in start order
   double serial = 0.0;                       // seconds of the generations not spent evaluating
   double population = 0.0;
+  std::optional<Needs> needs;                // when dependencies.csv exists
 };
+
+Needs read_needs(std::ifstream& in, const std::vector<std::vector<double>>& batches) {
+  Needs needs(batches.size());
+  for (std::size_t b = 0; b < batches.size(); ++b) needs[b].resize(batches[b].size());
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string batch, position, waits;
+    std::getline(s, batch, ',');
+    std::getline(s, position, ',');
+    std::getline(s, waits);
+    const auto b = std::stoul(batch), k = std::stoul(position);
+    if (b >= needs.size() || k >= needs[b].size()) throw std::runtime_error("dependencies.csv: no job " + line);
+    if (waits == "all") continue;
+    std::vector<std::size_t> v;
+    std::stringstream w(waits);
+    for (std::size_t p; w >> p;) {
+      if (b == 0 || p >= batches[b - 1].size()) throw std::runtime_error("dependencies.csv: bad need " + line);
+      v.push_back(p);
+    }
+    needs[b][k] = v;
+  }
+  return needs;
+}
 
 Measured read(const std::string& dir) {
   Measured m;
@@ -64,6 +98,8 @@ Measured read(const std::string& dir) {
   if (v.size() != 4) throw std::runtime_error("bad " + dir + "/serial.csv");
   m.serial = v[2];
   m.population = v[3];
+  std::ifstream deps(dir + "/dependencies.csv");
+  if (deps) m.needs = read_needs(deps, m.batches);
   return m;
 }
 
@@ -114,6 +150,84 @@ OrderPoint order_point(const Measured& m, std::size_t ranks) {
   o.perfect = work / (r * perfect);
   o.bound = work / (r * bound);
   return o;
+}
+
+// Wall seconds of all batches on `workers` workers when generation b + 1's children may start as
+// soon as their contestants in b are evaluated: a free worker takes the current batch's next job
+// (hinted order); when none is left, a ready job of the next batch (lowest position, i.e. highest
+// hint, first), else it waits for the next job to become ready or the current batch to end.  The
+// next batch becomes current when every job of the current one has finished.
+double pipelined_wall(const Measured& m, std::size_t workers) {
+  const auto& jobs = m.batches;
+  const Needs& needs = *m.needs;
+  std::vector<std::vector<double>> finish(jobs.size());
+  std::vector<std::vector<bool>> started(jobs.size());
+  for (std::size_t b = 0; b < jobs.size(); ++b) {
+    finish[b].assign(jobs[b].size(), 0.0);
+    started[b].assign(jobs[b].size(), false);
+  }
+  std::vector<std::size_t> left(jobs.size());  // jobs not yet started, per batch
+  for (std::size_t b = 0; b < jobs.size(); ++b) left[b] = jobs[b].size();
+  std::priority_queue<double, std::vector<double>, std::greater<>> free_at;
+  for (std::size_t w = 0; w < workers; ++w) free_at.push(0.0);
+  std::size_t current = 0;
+  double current_start = 0.0;  // when the current batch became current (its plan known from then)
+  const auto batch_end = [&](std::size_t b) { return *std::max_element(finish[b].begin(), finish[b].end()); };
+  const auto start = [&](std::size_t b, std::size_t k, double t) {
+    started[b][k] = true;
+    --left[b];
+    finish[b][k] = t + jobs[b][k];
+  };
+  while (current < jobs.size()) {
+    const double t = free_at.top();
+    free_at.pop();
+    while (current < jobs.size() && left[current] == 0 && (jobs[current].empty() || batch_end(current) <= t)) {
+      current_start = jobs[current].empty() ? current_start : batch_end(current);
+      ++current;
+    }
+    if (current == jobs.size()) break;
+    if (left[current] > 0) {
+      std::size_t k = 0;
+      while (started[current][k]) ++k;
+      start(current, k, t);
+      free_at.push(finish[current][k]);
+      continue;
+    }
+    // Every job of the current batch runs: speculate on the next one.
+    double wake = batch_end(current);
+    const std::size_t next = current + 1;
+    if (next < jobs.size()) {
+      for (std::size_t k = 0; k < jobs[next].size(); ++k) {
+        if (started[next][k] || !needs[next][k]) continue;
+        double ready = current_start;
+        for (std::size_t p : *needs[next][k]) ready = std::max(ready, finish[current][p]);
+        if (ready <= t) {
+          start(next, k, t);
+          wake = finish[next][k];
+          break;
+        }
+        wake = std::min(wake, ready);
+      }
+    }
+    free_at.push(std::max(wake, t));
+  }
+  double end = 0.0;
+  for (const auto& f : finish)
+    for (double x : f) end = std::max(end, x);
+  return end;
+}
+
+// Batches whose longest job waits, through its contestants, for the longest job of the batch before.
+int straggler_descends(const Measured& m) {
+  int count = 0;
+  const auto longest = [&](std::size_t b) {
+    return std::size_t(std::max_element(m.batches[b].begin(), m.batches[b].end()) - m.batches[b].begin());
+  };
+  for (std::size_t b = 1; b < m.batches.size(); ++b) {
+    const auto& need = (*m.needs)[b][longest(b)];
+    if (need && std::find(need->begin(), need->end(), longest(b - 1)) != need->end()) ++count;
+  }
+  return count;
 }
 
 struct Point {
@@ -179,6 +293,18 @@ int main(int argc, char** argv) {
       const OrderPoint o = order_point(m, ranks);
       std::printf("%6zu %8.0f %9.1f%% %9.1f%% %9.1f%%   %d of %zu\n", ranks, m.population, 100 * o.hinted, 100 * o.perfect,
                   100 * o.bound, o.bound_by_longest, m.batches.size());
+    }
+    if (m.needs) {
+      std::printf("\nbreeding across generations (a child of g + 1 starts on an idle worker once its contestants in g are\n"
+                  "evaluated, one generation ahead): efficiency of the whole run, against the per-generation bound\n");
+      std::printf("%6s %10s %10s %10s\n", "ranks", "hinted", "bound", "pipelined");
+      for (std::size_t ranks : {2, 4, 8}) {
+        const OrderPoint o = order_point(m, ranks);
+        std::printf("%6zu %9.1f%% %9.1f%% %9.1f%%\n", ranks, 100 * o.hinted, 100 * o.bound,
+                    100 * sum / (double(ranks) * pipelined_wall(m, ranks)));
+      }
+      std::printf("batches whose longest evaluation descends from the longest of the batch before: %d of %zu\n",
+                  straggler_descends(m), m.batches.size() - 1);
     }
     std::printf("\n%6s %8s %11s %11s %9s\n", "ranks", "pop", "efficiency", "batches", "speedup");
     for (std::size_t ranks : {1, 2, 4, 8}) {
