@@ -1,9 +1,11 @@
 #pragma once
-// pdw's one pool of threads: a fixed set of std::threads that runs batches of jobs.  Each worker
-// runs `prepare` once when it starts (a simulation thread's set-up) and `finish` when the pool
-// goes.  A batch takes its jobs in the order given (longest first, say) as workers free up and
-// returns when all are done.  Each job writes its own slot, so results never depend on the number
-// of threads or on timing.  Used by the GA's ThreadEvaluator and the robustness check.
+// pdw's pool of threads for batch work: a fixed set of std::threads that runs batches of jobs.
+// Each worker runs `prepare` once when it starts (a simulation thread's set-up) and `finish` when
+// the pool goes.  A batch takes its jobs in the order given (longest first, say) as workers free up
+// and returns when all are done.  Each job writes its own slot, so results never depend on the
+// number of threads or on timing.  Used by the robustness check, the basin and the searches; the
+// GA's ThreadEvaluator keeps threads of its own, which go on evaluating the next generation's
+// children between batches.
 
 #include <algorithm>
 #include <condition_variable>

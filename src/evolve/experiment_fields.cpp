@@ -167,6 +167,8 @@ std::vector<ConfigField> make_config_fields() {
                         ga::parse_bounds_handling, "clamp", "a gene mutated out of its range is clamped or reflected"));
   f.push_back(integer<C>("ga.elitism", [](auto& c) -> auto& { return c.ga.elitism; }, 0, 100000, 1, "",
                          "the paper is silent; the best this many pass unchanged"));
+  f.push_back(boolean<C>("ga.speculate", [](auto& c) -> auto& { return c.ga.speculate; }, true,
+                         "evaluate the next generation's children on idle threads early; results do not depend on it"));
   // [curriculum]
   f.push_back(numbers<C>("curriculum.slopes", [](auto& c) -> auto& { return c.curriculum.slopes; }, -1.5, 1.5, "rad",
                          "evolve at each slope in turn (empty = off)"));

@@ -13,7 +13,8 @@ std::pair<WalkerProblem, ga::GaState> refine(const ExperimentConfig& config, con
   WalkerProblemSettings ps = config.problem;
   ps.stages.push_back({config.refine.max_time, 0, config.refine.weights});
   WalkerProblem problem(ps);
-  const ga::GaSettings settings = ga::refinement_settings(static_cast<int>(ps.stages.size() - 1), config.refine.generations);
+  ga::GaSettings settings = ga::refinement_settings(static_cast<int>(ps.stages.size() - 1), config.refine.generations);
+  settings.speculate = config.ga.speculate;
   const auto evaluator = make_evaluator(options, problem, config.threads);
   auto state = run_phase(problem, settings, *evaluator, store, phase, config.seed, options,
                          [&] { return ga::start_from_genome(problem, settings, best, config.seed, *evaluator); });

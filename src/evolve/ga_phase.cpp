@@ -57,6 +57,7 @@ ga::GaState run_phase(const ga::Problem& problem, const ga::GaSettings& settings
     options.on_generation({phase, state, settings.generations, rate,
                            per_generation * static_cast<double>(settings.generations - state.generation)});
   }
+  evaluator.discard_speculation();  // stopped early: the next generation's guesses are not wanted
   if (options.on_phase_end) options.on_phase_end(phase);
   return state;
 }

@@ -35,7 +35,7 @@ template <class Target, class Name>
 void compare(const std::vector<Field<Target>>& fields, const Target& run, const Target& now, Name name,
              std::vector<std::string>& changed) {
   for (const auto& f : fields) {
-    if (f.key == "ga.generations" || f.key == "ga.threads" || f.key == "curriculum.generations_per_slope") continue;
+    if (f.key == "ga.generations" || f.key == "ga.threads" || f.key == "ga.speculate" || f.key == "curriculum.generations_per_slope") continue;
     const SettingValue a = f.get(run), b = f.get(now);
     if (!same(a, b)) changed.push_back(name(f) + " = " + setting_text(a) + " in the run, " + setting_text(b) + " now");
   }

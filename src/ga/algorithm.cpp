@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/number_text.hpp"
+#include "ga/breeding_lookahead.hpp"
 #include "ga/operators.hpp"
 #include "ga/statistics.hpp"
 
@@ -19,25 +19,32 @@ namespace {
 
 EvaluationContext context_for(const GaSettings& s, std::size_t stage) { return {stage, s.stages[stage].parameter}; }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+// Whether the next generation is bred from the population this batch completes, so that the
+// evaluator may start on its children early: there is one, speculation is on, and the stage is not
+// about to advance by its generation count (a re-evaluation would come first).
+bool look_ahead(const GaSettings& s, const GaState& state, bool stage_may_advance) {
+  if (!s.speculate || finished(s, state)) return false;
+  const Stage& stage = s.stages[state.stage];
+  const bool last = state.stage + 1 == s.stages.size();
+  return !(stage_may_advance && !last && stage.max_generations > 0 && state.generations_in_stage >= stage.max_generations);
 }
 
 // Evaluates the listed individuals in place and books the calls in the state's totals.  `cost`
-// (empty, or one hint per listed individual) only orders the jobs.
+// (empty, or one hint per listed individual) only orders the jobs.  With `ahead`, the evaluator
+// learns the next generation's breeding plan (state.rng is the generator it starts from).
 std::uint64_t evaluate_into(const GaSettings& s, GaState& state, const std::vector<std::size_t>& which,
-                            Evaluator& evaluator, const std::vector<double>& cost = {}) {
+                            Evaluator& evaluator, const std::vector<double>& cost, bool ahead) {
   std::vector<const std::vector<double>*> genomes;
   genomes.reserve(which.size());
   for (std::size_t i : which) genomes.push_back(&state.population[i].genes);
   std::vector<Evaluation> results(which.size());
-  evaluator.evaluate(genomes, context_for(s, state.stage), results, cost);
+  const EvaluationContext context = context_for(s, state.stage);
+  std::optional<BreedingLookahead> next;
+  if (ahead) next.emplace(evaluator.problem(), s, state.population, which, state.rng, context);
+  evaluator.evaluate(genomes, context, results, cost, next ? &*next : nullptr);
   for (std::size_t k = 0; k < which.size(); ++k) {
     Evaluation& e = results[k];
-    if (e.failed || std::isnan(e.fitness)) {
-      e.failed = true;
-      e.fitness = s.worst_fitness;
-    }
+    e = scored(s, std::move(e));
     ++state.outcome_totals[static_cast<std::size_t>(e.outcome)];
     if (e.failed) ++state.failures;
     state.population[which[k]].evaluation = std::move(e);
@@ -80,7 +87,8 @@ const GenerationStats& finish_generation(const GaSettings& s, GaState& state,
     for (const auto& ind : state.population) cost.push_back(evaluator.problem().cost_hint(ind.evaluation));
     ++state.stage;
     state.generations_in_stage = 0;
-    evaluations += evaluate_into(s, state, all_indices(state.population.size()), evaluator, cost);
+    evaluations += evaluate_into(s, state, all_indices(state.population.size()), evaluator, cost,
+                                 look_ahead(s, state, false));
     update_stage_best(state);
     stats.advanced = true;
   }
@@ -110,7 +118,8 @@ GaState empty_state(const Problem& problem, const GaSettings& s, std::uint64_t s
 
 GaState evaluate_start(const GaSettings& s, GaState state, Rng& rng, Evaluator& evaluator) {
   state.rng = rng.state();
-  const std::uint64_t n = evaluate_into(s, state, all_indices(state.population.size()), evaluator);
+  const std::uint64_t n =
+      evaluate_into(s, state, all_indices(state.population.size()), evaluator, {}, look_ahead(s, state, true));
   finish_generation(s, state, n, evaluator);
   return state;
 }
@@ -211,30 +220,29 @@ const GenerationStats& next_generation(const Problem& problem, const GaSettings&
   std::vector<std::size_t> to_evaluate;
   std::vector<double> cost;  // of each child to evaluate: the costlier parent's hint
   // An offspring that is bit for bit one of its parents keeps that parent's evaluation.
-  auto add_child = [&](std::vector<double>&& genes, std::size_t pa, std::size_t pb) {
+  auto add_child = [&](std::vector<double>&& genes, const Offspring& o) {
     if (next.size() == n) return;
     Individual child;
     child.genes = std::move(genes);
-    if (s.reuse_unchanged_evaluations && same_bits(child.genes, parents[pa].genes)) {
-      child.evaluation = parents[pa].evaluation;
-    } else if (s.reuse_unchanged_evaluations && same_bits(child.genes, parents[pb].genes)) {
-      child.evaluation = parents[pb].evaluation;
+    if (const auto same = unchanged_parent(s, child.genes, o, genomes)) {
+      child.evaluation = parents[*same].evaluation;
     } else {
       to_evaluate.push_back(next.size());
-      cost.push_back(std::max(problem.cost_hint(parents[pa].evaluation), problem.cost_hint(parents[pb].evaluation)));
+      cost.push_back(std::max(problem.cost_hint(parents[o.parent_a].evaluation),
+                              problem.cost_hint(parents[o.parent_b].evaluation)));
     }
     next.push_back(std::move(child));
   };
   while (next.size() < n) {
     Offspring o = breed_pair(genomes, fitness, b, s, rng);
-    add_child(std::move(o.a), o.parent_a, o.parent_b);
-    add_child(std::move(o.b), o.parent_a, o.parent_b);
+    add_child(std::move(o.a), o);
+    add_child(std::move(o.b), o);
   }
   state.population = std::move(next);
   state.rng = rng.state();
   ++state.generation;
   ++state.generations_in_stage;
-  const std::uint64_t evaluations = evaluate_into(s, state, to_evaluate, evaluator, cost);
+  const std::uint64_t evaluations = evaluate_into(s, state, to_evaluate, evaluator, cost, look_ahead(s, state, true));
   return finish_generation(s, state, evaluations, evaluator);
 }
 
@@ -243,11 +251,15 @@ bool finished(const GaSettings& s, const GaState& state) { return state.generati
 GaState run(const Problem& problem, const GaSettings& s, std::uint64_t seed, Evaluator& evaluator,
             const std::function<bool(const GaState&, const GenerationStats&)>& on_generation) {
   GaState state = start_uniform(problem, s, seed, evaluator);
-  if (on_generation && !on_generation(state, state.history.back())) return state;
+  if (on_generation && !on_generation(state, state.history.back())) {
+    evaluator.discard_speculation();
+    return state;
+  }
   while (!finished(s, state)) {
     const auto& stats = next_generation(problem, s, state, evaluator);
     if (on_generation && !on_generation(state, stats)) break;
   }
+  evaluator.discard_speculation();
   return state;
 }
 

@@ -10,7 +10,7 @@
 namespace pdw::ga {
 
 void Evaluator::evaluate(std::span<const std::vector<double>* const> genomes, const EvaluationContext& context,
-                         std::span<Evaluation> out, std::span<const double> cost) {
+                         std::span<Evaluation> out, std::span<const double> cost, const Lookahead* next) {
   if (genomes.size() != out.size())
     throw std::invalid_argument("Evaluator::evaluate: " + std::to_string(genomes.size()) + " genomes but " +
                                 std::to_string(out.size()) + " result slots");
@@ -26,7 +26,10 @@ void Evaluator::evaluate(std::span<const std::vector<double>* const> genomes, co
       if (std::isnan(k)) k = -std::numeric_limits<double>::infinity();  // keep the order strict-weak
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] > key[b]; });
   }
-  run(genomes, context, out, order);
+  if (next)
+    run_looking_ahead(genomes, context, out, order, *next);
+  else
+    run(genomes, context, out, order);
 }
 
 CheckedEvaluation::CheckedEvaluation(const Problem& problem)

@@ -7,12 +7,14 @@
 
 namespace pdw::ga {
 
-std::size_t tournament(std::span<const double> fitness, double win_probability, Rng& rng) {
+std::size_t tournament(std::span<const double> fitness, double win_probability, Rng& rng,
+                       std::array<std::size_t, 2>* contestants) {
   const std::size_t n = fitness.size();
   assert(n >= 2);
   const std::size_t i = rng.below(n);
   std::size_t j = rng.below(n - 1);
   if (j >= i) ++j;
+  if (contestants) *contestants = {i, j};
   const std::size_t lo = std::min(i, j), hi = std::max(i, j);
   const std::size_t winner = fitness[hi] > fitness[lo] ? hi : lo;
   const std::size_t loser = winner == lo ? hi : lo;
@@ -71,8 +73,10 @@ bool mutate(std::vector<double>& genes, const Bounds& bounds, const GaSettings& 
 Offspring breed_pair(std::span<const std::vector<double>> genomes, std::span<const double> fitness,
                      const Bounds& bounds, const GaSettings& s, Rng& rng) {
   Offspring o;
-  o.parent_a = tournament(fitness, s.tournament_win_probability, rng);
-  o.parent_b = tournament(fitness, s.tournament_win_probability, rng);
+  std::array<std::size_t, 2> a{}, b{};
+  o.parent_a = tournament(fitness, s.tournament_win_probability, rng, &a);
+  o.parent_b = tournament(fitness, s.tournament_win_probability, rng, &b);
+  o.contestants = {a[0], a[1], b[0], b[1]};
   o.a = genomes[o.parent_a];
   o.b = genomes[o.parent_b];
   o.crossed = rng.bernoulli(s.crossover_probability);

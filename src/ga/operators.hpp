@@ -2,6 +2,7 @@
 // The variation operators of section 5, as free functions over genes and an Rng.  Each draws its
 // random numbers in a fixed order that depends only on its inputs and settings, never on timing.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -14,8 +15,10 @@ namespace pdw::ga {
 
 // Binary tournament: two distinct indices drawn uniformly from [0, fitness.size()); the fitter
 // (ties: the lower index) is returned with probability win_probability, else the other.
-// Draws: two below(), one bernoulli().  Needs fitness.size() >= 2.
-std::size_t tournament(std::span<const double> fitness, double win_probability, Rng& rng);
+// Draws: two below(), one bernoulli(), whatever the fitness.  Needs fitness.size() >= 2.  Reads the
+// fitness of the two contestants only, and writes them (drawn order) to `contestants` when given.
+std::size_t tournament(std::span<const double> fitness, double win_probability, Rng& rng,
+                       std::array<std::size_t, 2>* contestants = nullptr);
 
 // Multi-point crossover in place: `points` distinct cut positions in [1, dimension) (all of them
 // when points >= dimension - 1), and a and b swap every other segment, starting with the second.
@@ -28,11 +31,15 @@ bool mutate(std::vector<double>& genes, const Bounds& bounds, const GaSettings& 
 
 // One pair of offspring, the step of section 5: two tournaments pick the parents, then
 // crossover with crossover_probability, then mutate() on each child.  Draw order: tournament a,
-// tournament b, the crossover decision (and its cuts), mutation of a, mutation of b.
+// tournament b, the crossover decision (and its cuts), mutation of a, mutation of b.  How many
+// numbers it draws depends on neither fitness nor genes, and it reads the fitness of its four
+// contestants only: the breeding of a generation is known, but for those, before the fitness is
+// (breeding_lookahead.hpp).
 struct Offspring {
   std::vector<double> a, b;
   std::size_t parent_a = 0, parent_b = 0;
   bool crossed = false;
+  std::array<std::size_t, 4> contestants{};  // of tournament a, then of tournament b
 };
 Offspring breed_pair(std::span<const std::vector<double>> genomes, std::span<const double> fitness,
                      const Bounds& bounds, const GaSettings& settings, Rng& rng);

@@ -94,6 +94,12 @@ struct GaSettings {
   // bit for bit, only `evaluations` counts fewer calls.
   bool reuse_unchanged_evaluations = true;
 
+  // While a generation's batch runs, tell the Evaluator the next generation's breeding plan, so it
+  // can breed and evaluate a child on an idle worker as soon as the child's four tournament
+  // contestants are evaluated (ga/breeding_lookahead.hpp).  The run is the same bit for bit either
+  // way, `evaluations` included; off, a worker waits for the batch's slowest evaluation.
+  bool speculate = true;
+
   // The curriculum (section 5.3).  One stage by default: parameter 0, no advance.
   std::vector<Stage> stages{Stage{}};
 };
