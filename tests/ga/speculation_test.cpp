@@ -205,6 +205,54 @@ TEST(Speculation, AStoppedRunLeavesNoEvaluationRunning) {
   EXPECT_EQ(p.finished_threads, 3);
 }
 
+// A lookahead of one piece that needs nothing and guesses one genome.
+class OneGuess final : public Lookahead {
+ public:
+  OneGuess(std::vector<double> genes, EvaluationContext context) : genes_(std::move(genes)), context_(context) {}
+  EvaluationContext context() const override { return context_; }
+  std::size_t pieces() const override { return 1; }
+  const std::vector<std::size_t>& needs(std::size_t) const override { return none_; }
+  std::vector<Guess> guesses(std::size_t, std::span<const Evaluation>) const override { return {{genes_, 1.0}}; }
+
+ private:
+  std::vector<double> genes_;
+  EvaluationContext context_;
+  std::vector<std::size_t> none_;
+};
+
+// The guess is evaluated while batch 1's one job waits for it; batch 2 then asks for its genome
+// under `asked`.  Returns batch 2's result, the problem's calls of the genome and the guesses used.
+struct Asked {
+  Evaluation result;
+  int calls = 0;
+  std::uint64_t used = 0;
+};
+Asked ask_for_guess(const EvaluationContext& guessed, const EvaluationContext& asked) {
+  const std::vector<double> first{1, 1, 1}, guess{2, 2, 2};
+  Straggler p;
+  p.straggler = first;
+  p.wanted = {guess};
+  ThreadEvaluator ev(p, 2);
+  const OneGuess next(guess, guessed);
+  std::vector<Evaluation> out(1);
+  const std::vector<const std::vector<double>*> batch1{&first}, batch2{&guess};
+  ev.evaluate(batch1, guessed, out, {}, &next);
+  EXPECT_TRUE(p.released) << "the guess was not evaluated while batch 1 ran";
+  ev.evaluate(batch2, asked, out);
+  return {out[0], p.calls[guess], ev.speculation().used};
+}
+
+TEST(Speculation, AGuessIsUsedOnlyUnderItsOwnContext) {
+  const Asked same = ask_for_guess({0, 0}, {0, 0});
+  EXPECT_EQ(same.result.fitness, -12.0);  // -|(2, 2, 2) - (0, 0, 0)|^2
+  EXPECT_EQ(same.calls, 1);
+  EXPECT_EQ(same.used, 1u);
+  const Asked other = ask_for_guess({0, 0}, {1, 1});
+  EXPECT_EQ(other.result.fitness, -3.0);  // -|(2, 2, 2) - (1, 1, 1)|^2: evaluated again, under stage 1
+  EXPECT_EQ(other.calls, 2);
+  EXPECT_EQ(other.used, 0u);
+}
+
 // One job at a time on the calling thread; keeps, for each batch, whether it came with a lookahead
 // and, if so, every genome the lookahead guessed (asked once the batch is done).
 class Recording final : public Evaluator {
