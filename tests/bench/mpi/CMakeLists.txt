@@ -9,3 +9,7 @@ if(TARGET pdw_mpi)
   add_executable(mpi_overhead mpi_overhead.cpp)
   target_link_libraries(mpi_overhead PRIVATE pdw_mpi MPI::MPI_CXX)
 endif()
+# The GA's real schedule (ThreadEvaluator, ga.speculate off and on) over the run's recorded
+# evaluation times, slept rather than computed: independent of the machine's load.
+add_executable(ga_speculation_replay speculation_replay.cpp)
+target_link_libraries(ga_speculation_replay PRIVATE pdw_evolve pdw_io)
