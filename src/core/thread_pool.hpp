@@ -23,6 +23,18 @@
 
 namespace pdw {
 
+// Runs a worker's set-up; returns what it threw as a message ("" when it did not throw).
+inline std::string failure_of(const std::function<void()>& prepare) {
+  try {
+    if (prepare) prepare();
+  } catch (const std::exception& e) {
+    return e.what()[0] ? e.what() : "an exception with no message";
+  } catch (...) {
+    return "a non-standard exception";
+  }
+  return {};
+}
+
 class ThreadPool {
  public:
   struct Hooks {
@@ -90,14 +102,7 @@ class ThreadPool {
   }
 
   void work() {
-    std::string error;
-    try {
-      if (hooks_.prepare) hooks_.prepare();
-    } catch (const std::exception& e) {
-      error = e.what()[0] ? e.what() : "an exception with no message";
-    } catch (...) {
-      error = "a non-standard exception";
-    }
+    const std::string error = failure_of(hooks_.prepare);
     {
       std::lock_guard lock(mutex_);
       if (!error.empty() && prepare_error_.empty()) prepare_error_ = error;

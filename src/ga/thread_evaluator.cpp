@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/thread_pool.hpp"  // failure_of
+
 namespace pdw::ga {
 
 ThreadEvaluator::ThreadEvaluator(const Problem& problem, std::size_t threads) : Evaluator(problem), checked_(problem) {
@@ -140,14 +142,7 @@ std::shared_ptr<ThreadEvaluator::Guessed> ThreadEvaluator::next_guess() const {
 }
 
 bool ThreadEvaluator::prepare_worker() {
-  std::string error;
-  try {
-    problem().prepare_thread();
-  } catch (const std::exception& e) {
-    error = e.what()[0] ? e.what() : "an exception with no message";
-  } catch (...) {
-    error = "a non-standard exception";
-  }
+  const std::string error = failure_of([this] { problem().prepare_thread(); });
   std::lock_guard lock(mutex_);
   if (!error.empty() && prepare_error_.empty()) prepare_error_ = error;
   if (!error.empty()) stopping_ = true;  // the constructor joins the workers and throws
