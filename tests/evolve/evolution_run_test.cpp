@@ -94,11 +94,13 @@ TEST(EvolutionRun, ResumeRefusesOtherSettingsNamingEach) {
   EXPECT_NE(resume_refusal(config, [](ExperimentConfig& c) { c.start_from.push_back(pdw_test::shipped_walker("slope0.1-push.json")); })
                 .find("walker.start_from = [] in the run, [\""),
             std::string::npos);
-  // How far a run goes and on how many threads may change: the resumed run is the straight one.
+  // How far a run goes, on how many threads and whether it speculates may change: the resumed run
+  // is the straight one.
   EXPECT_EQ(resume_refusal(config, [](ExperimentConfig& c) {
               c.ga.generations = 2;
               c.curriculum.generations_per_slope = 7;
               c.threads = 1;
+              c.ga.speculate = !c.ga.speculate;
             }),
             "resumed");
 }
