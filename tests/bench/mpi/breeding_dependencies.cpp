@@ -1,29 +1,11 @@
 #include "breeding_dependencies.hpp"
 
 #include <algorithm>
-#include <cstring>
 
+#include "ga/breeding_lookahead.hpp"
 #include "ga/operators.hpp"
-#include "ga/statistics.hpp"
 
 namespace pdw::bench {
-namespace {
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-// The two contestants of a tournament drawn from `rng` as ga::tournament draws them.
-void draw_contestants(ga::Rng& rng, std::size_t n, std::vector<std::size_t>& into) {
-  const std::size_t i = rng.below(n);
-  std::size_t j = rng.below(n - 1);
-  if (j >= i) ++j;
-  rng.bernoulli(0.5);  // the win decision: one draw whatever the probability
-  into.push_back(i);
-  into.push_back(j);
-}
-
-}  // namespace
 
 std::vector<BredChild> evaluated_children(const ga::GaState& g, const ga::GaSettings& s, const ga::Bounds& bounds) {
   const std::size_t n = s.population;
@@ -37,17 +19,12 @@ std::vector<BredChild> evaluated_children(const ga::GaState& g, const ga::GaSett
   std::vector<BredChild> out;
   ga::Rng rng = ga::Rng::from_state(g.rng);
   while (next < n) {
-    ga::Rng probe = rng;
-    std::vector<std::size_t> contestants;
-    draw_contestants(probe, n, contestants);
-    draw_contestants(probe, n, contestants);
     ga::Offspring o = ga::breed_pair(genomes, fitness, bounds, s, rng);
+    const std::vector<std::size_t> contestants(o.contestants.begin(), o.contestants.end());
     for (std::vector<double>* child : {&o.a, &o.b}) {
       if (next == n) break;
       ++next;
-      const bool reused = s.reuse_unchanged_evaluations &&
-                          (same_bits(*child, genomes[o.parent_a]) || same_bits(*child, genomes[o.parent_b]));
-      if (!reused) out.push_back({std::move(*child), contestants});
+      if (!ga::unchanged_parent(s, *child, o, genomes)) out.push_back({std::move(*child), contestants});
     }
   }
   return out;

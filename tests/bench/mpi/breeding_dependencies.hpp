@@ -3,7 +3,8 @@
 // breeding draws the same random numbers whatever the fitness (ga/operators.hpp), so a pair of
 // g + 1 is known but for its four tournament contestants' fitness.  Given the population of g
 // (genes, fitness, the generator's state after breeding g) this replays g + 1's breeding as
-// next_generation does and names, for each child it evaluates, the slots of g it waits for.
+// next_generation does (with its rules, ga/breeding_lookahead.hpp) and names, for each child it
+// evaluates, the slots of g it waits for (evaluation_times.cpp checks each child against the run's).
 #include <cstddef>
 #include <vector>
 
