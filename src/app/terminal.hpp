@@ -67,7 +67,11 @@ class Progress {
 inline commands::EvolveProgress evolve_progress() {
   auto progress = std::make_shared<Progress>();
   return {[progress](const evolve::GenerationProgress& p) { progress->update(p.line()); },
-          [progress](const std::string&) { progress->done(); }};
+          [progress](const std::string&) { progress->done(); },
+          [progress](const std::string& note) {
+            progress->done();
+            std::fprintf(stderr, "pdw: %s\n", escape_controls(note).c_str());
+          }};
 }
 
 // A video's progress: on a terminal one line rewritten in place every 5 frames, in a log a plain

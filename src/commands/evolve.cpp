@@ -34,6 +34,7 @@ evolve::EvolveOutcome evolve_into(const evolve::ExperimentConfig& config, const 
   options.resume = existing == ExistingRun::resume;
   options.on_generation = progress.on_generation;
   options.on_phase_end = progress.on_phase_end;
+  options.on_note = progress.on_note;
   return evolve::run_evolution(config, folder, options);
 }
 

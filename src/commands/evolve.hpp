@@ -29,10 +29,12 @@ struct EvolveRequest {
   bool force = false;                   // replace a run already in out (else a checkpoint there is refused)
 };
 
-// What an evolution says while it runs: after each generation, and at the end of each phase.
+// What an evolution says while it runs: after each generation, at the end of each phase, and what
+// the user should know once (a resume with the legacy settings of a key its run predates).
 struct EvolveProgress {
   std::function<void(const evolve::GenerationProgress&)> on_generation;
   std::function<void(const std::string& phase)> on_phase_end;
+  std::function<void(const std::string& note)> on_note;
 };
 
 struct EvolveResult {

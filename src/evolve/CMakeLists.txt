@@ -1,6 +1,6 @@
 # pdw_experiment: the experiment's plain values (its config, what a run hands its store).  No ODE,
 # no files: src/io reads and writes them.
-add_library(pdw_experiment STATIC experiment_config.cpp config_field.cpp experiment_fields.cpp)
+add_library(pdw_experiment STATIC experiment_config.cpp config_field.cpp experiment_fields.cpp keys_added_later.cpp)
 target_include_directories(pdw_experiment PUBLIC ${PDW_SOURCE_ROOT}/src)
 target_link_libraries(pdw_experiment PUBLIC pdw_ga pdw_model pdw_core)
 

@@ -14,22 +14,28 @@ namespace pdw::evolve {
 
 namespace {
 
-// Before anything is saved: a resume carries on with the settings the run was made with.
-void check_resume(const ExperimentConfig& config, RunStore& store) {
-  const std::optional<ExperimentConfig> run = store.load_config();
-  if (!run) return;  // nothing to resume: a fresh start
-  const std::vector<std::string> changed = settings_changed_since(*run, config);
-  if (changed.empty()) return;
-  std::string list;
-  for (const auto& c : changed) list += "\n  " + c;
-  throw FieldRefused(field("resume") + ": the run was made with other settings (" + store.config_name() + "):" + list +
-                           "\nresume it with its own settings, or start a new run in another folder");
+// Before anything is saved: a resume carries on with the settings the run was made with; those
+// to go on with (`config`, but for the legacy settings of keys the run predates).
+ExperimentConfig check_resume(const ExperimentConfig& config, RunStore& store, const RunOptions& options) {
+  const std::optional<SavedConfig> saved = store.load_config();
+  if (!saved) return config;  // nothing to resume: a fresh start
+  const ResumeSettings settings = resume_settings(*saved, config);
+  const std::vector<std::string> changed = settings_changed_since(settings.run, settings.now);
+  if (!changed.empty()) {
+    std::string list;
+    for (const auto& c : changed) list += "\n  " + c;
+    throw FieldRefused(field("resume") + ": the run was made with other settings (" + store.config_name() + "):" + list +
+                       "\nresume it with its own settings, or start a new run in another folder");
+  }
+  if (options.on_note)
+    for (const auto& note : settings.notes) options.on_note(note);
+  return settings.now;
 }
 
 }  // namespace
 
-EvolveOutcome run_evolution(const ExperimentConfig& config, RunStore& store, const RunOptions& options) {
-  if (options.resume) check_resume(config, store);
+EvolveOutcome run_evolution(const ExperimentConfig& given, RunStore& store, const RunOptions& options) {
+  const ExperimentConfig config = options.resume ? check_resume(given, store, options) : given;
   store.save_config(config);
   if (!config.curriculum.slopes.empty()) return run_slope_curriculum(config, store, options);
   const WalkerProblem problem(config.problem);

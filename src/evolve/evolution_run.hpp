@@ -24,7 +24,8 @@ struct EvolveOutcome {
 
 // Throws std::invalid_argument for settings that do not fit the problem, std::runtime_error for a
 // start walker outside the ranges, a resume with another seed, or a curriculum stalled at its first
-// slope.
+// slope.  A resume goes on with `config`'s settings, which must be the run's (resume_check.hpp),
+// but for the legacy settings of a key the run predates (said through options.on_note).
 EvolveOutcome run_evolution(const ExperimentConfig& config, RunStore& store, const RunOptions& options = {});
 
 }  // namespace pdw::evolve

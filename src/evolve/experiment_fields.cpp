@@ -216,6 +216,18 @@ std::vector<ConfigField> make_config_fields() {
                         1e-9, 10, 0.15, "", "the ODE and exact orbits' max |multiplier| this close"));
   f.push_back(integer<C>("stability.max_period", [](auto& c) -> auto& { return c.problem.stability.max_period; }, 1, 16, 8, "",
                          "the longest gait period the walks' orbits are looked for with (the smallest k that repeats)"));
+  f.push_back({"stability.period_rule",
+               {SettingType::choice, 0, 0, 0, 0, {"smallest-repeat", "closest-lag"}, "",
+                "the walk's period: the smallest k whose last cycle repeats, or the lag whose last section repeats "
+                "most closely (with max_period 2 the rule before max_period, docs/evolve.md)"},
+               std::string("smallest-repeat"),
+               [](const C& c) -> SettingValue {
+                 return std::string(c.problem.stability.period_rule == PeriodRule::closest_lag ? "closest-lag" : "smallest-repeat");
+               },
+               [](C& c, const SettingValue& v) {
+                 c.problem.stability.period_rule =
+                     std::get<std::string>(v) == "closest-lag" ? PeriodRule::closest_lag : PeriodRule::smallest_repeat;
+               }});
   f.push_back(number<C>("stability.margin_step", [](auto& c) -> auto& { return c.problem.stability.margin_step; }, 1e-6, 0.5,
                         0.01, "rad", "slope step of the orbit's continuation up the slope"));
   f.push_back(integer<C>("stability.margin_steps", [](auto& c) -> auto& { return c.problem.stability.margin_steps; }, 0, 1000,

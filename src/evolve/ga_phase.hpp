@@ -38,6 +38,7 @@ struct RunOptions {
   bool resume = false;  // continue each phase from its checkpoint, when the store has one
   std::function<void(const GenerationProgress&)> on_generation;  // may be empty
   std::function<void(const std::string& phase)> on_phase_end;    // may be empty
+  std::function<void(const std::string& note)> on_note;          // what the user should know, once; may be empty
   EvaluatorFactory evaluator;  // empty: a ga::ThreadEvaluator on `threads` threads
 };
 

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "evolve/experiment_fields.hpp"
+#include "evolve/keys_added_later.hpp"
 #include "model/genes.hpp"
 
 namespace pdw::evolve {
@@ -52,6 +53,21 @@ std::vector<std::string> settings_changed_since(const ExperimentConfig& run, con
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     compare(stage_fields(), a[i], b[i], [i](const StageField& f) { return "stage[" + std::to_string(i) + "]." + f.name(); }, changed);
   return changed;
+}
+
+ResumeSettings resume_settings(const SavedConfig& saved, const ExperimentConfig& now) {
+  ResumeSettings r{saved.config, now, {}};
+  for (const auto& row : keys_added_later()) {
+    if (std::ranges::find(saved.lacks, row.key) == saved.lacks.end()) continue;
+    set_legacy(r.run, row);
+    if (!has_defaults(r.now, row)) continue;
+    set_legacy(r.now, row);
+    std::string settings;
+    for (const auto& [key, text] : row.legacy)
+      settings += (settings.empty() ? "" : ", ") + key + " = " + setting_text(find_config_field(key)->get(r.now));
+    r.notes.push_back("checkpoint predates " + row.key + ": resuming with " + settings + ", the rule it was made with (" + row.rule + ")");
+  }
+  return r;
 }
 
 }  // namespace pdw::evolve

@@ -49,6 +49,13 @@ struct CurriculumStep {
   bool reached = false;
 };
 
+// A run's config as saved, and the keys added since (resume_check.hpp's keys_added_later) that
+// it lacks: a run made by a pdw before them.
+struct SavedConfig {
+  ExperimentConfig config;
+  std::vector<std::string> lacks;
+};
+
 class RunStore {
  public:
   virtual ~RunStore() = default;
@@ -56,7 +63,7 @@ class RunStore {
   // The effective config, once at the start.
   virtual void save_config(const ExperimentConfig& config) = 0;
   // The config saved last, if any: what a resumed run was made with (evolve/resume_check.hpp).
-  virtual std::optional<ExperimentConfig> load_config() = 0;
+  virtual std::optional<SavedConfig> load_config() = 0;
   // Where the config is kept, for messages.
   virtual std::string config_name() const = 0;
   // The state saved last for `phase`, if any.

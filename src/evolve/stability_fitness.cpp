@@ -99,7 +99,7 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
   // the two the same.
   Orbit exact;
   int period = 0;
-  for (int k_try : walk_periods(walk, settings.max_period, settings.settle_tolerance)) {
+  for (int k_try : walk_periods(walk, settings.max_period, settings.settle_tolerance, settings.period_rule)) {
     exact = exact_orbit_of(k, walk.sections.back(), k_try);
     if (!exact.found) continue;
     period = reduced_period(analysis::orbit_points(kneed_section_map(k), exact.x, k_try), k_try,

@@ -30,6 +30,7 @@
 #include <limits>
 #include <string>
 
+#include "evolve/period_rule.hpp"
 #include "model/walker.hpp"
 #include "sim/simulate.hpp"
 
@@ -50,6 +51,9 @@ struct StabilitySettings {
   // The longest gait period looked for in the walks (a period-2 gait doubles into 4 and 8 within
   // a few thousandths of a radian: docs/sweep.md).
   int max_period = 8;
+  // How the walk's period is read from its last sections (walk_period.hpp); closest_lag with
+  // max_period 2 is the rule before max_period, which a run made then resumes with.
+  PeriodRule period_rule = PeriodRule::smallest_repeat;
   double margin_step = 0.01;     // [rad] slope step of the branch continuation
   int margin_steps = 4;          // steps looked at up the slope (the margin is capped at their sum)
 };

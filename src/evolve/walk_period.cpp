@@ -4,9 +4,19 @@
 
 namespace pdw::evolve {
 
-std::vector<int> walk_periods(const analysis::GaitSeries& walk, int max_period, double tolerance) {
+double last_section_spread(const analysis::GaitSeries& walk, int k) { return analysis::tail_spread(walk.sections, k, 1); }
+
+int closest_lag(const analysis::GaitSeries& walk, int max_period) {
+  int best = 1;
+  for (int k = 2; k <= max_period; ++k)
+    if (last_section_spread(walk, k) < last_section_spread(walk, best)) best = k;
+  return best;
+}
+
+std::vector<int> walk_periods(const analysis::GaitSeries& walk, int max_period, double tolerance, PeriodRule rule) {
   std::vector<double> spread;
-  for (int k = 1; k <= max_period; ++k) spread.push_back(analysis::tail_spread(walk.sections, k, k));
+  for (int k = 1; k <= max_period; ++k)
+    spread.push_back(rule == PeriodRule::closest_lag ? last_section_spread(walk, k) : analysis::tail_spread(walk.sections, k, k));
   const auto closest_except = [&](int skip) {
     int best = 0;
     for (int k = 1; k <= max_period; ++k)
@@ -14,8 +24,9 @@ std::vector<int> walk_periods(const analysis::GaitSeries& walk, int max_period, 
     return best;
   };
   int first = 0;
-  for (int k = 1; k <= max_period && first == 0; ++k)
-    if (spread[k - 1] <= tolerance) first = k;
+  if (rule == PeriodRule::smallest_repeat)
+    for (int k = 1; k <= max_period && first == 0; ++k)
+      if (spread[k - 1] <= tolerance) first = k;
   if (first == 0) first = closest_except(0);
   std::vector<int> periods{first};
   if (const int second = closest_except(first); second != 0) periods.push_back(second);

@@ -48,7 +48,9 @@ evolve::ExperimentConfig parse_experiment_config(const std::string& text, const 
   return experiment_config_from_json(toml_as_json(text, source), source, std::filesystem::path(source).parent_path());
 }
 
-evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
+namespace {
+
+json config_json(const std::filesystem::path& path) {
   std::string text;
   json j;
   try {
@@ -63,7 +65,24 @@ evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& pat
     throw std::runtime_error("config '" + path.string() +
                              "' sets no key (it is empty or only comments); the paper's full experiment is "
                              "assets/configs/paper.toml, every key at the paper's value");
-  return experiment_config_from_json(j, path.string(), path.parent_path());
+  return j;
+}
+
+}  // namespace
+
+evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& path) {
+  return experiment_config_from_json(config_json(path), path.string(), path.parent_path());
+}
+
+ConfigAndGaps load_experiment_config(const std::filesystem::path& path, const std::vector<std::string>& keys) {
+  const json j = config_json(path);
+  ConfigAndGaps out{experiment_config_from_json(j, path.string(), path.parent_path()), {}};
+  for (const auto& key : keys) {
+    const auto dot = key.find('.');
+    const auto section = j.find(key.substr(0, dot));
+    if (section == j.end() || !section->contains(key.substr(dot + 1))) out.missing.push_back(key);
+  }
+  return out;
 }
 
 }  // namespace pdw::io

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "evolve/experiment_config.hpp"
 
@@ -15,6 +16,13 @@ namespace pdw::io {
 
 // Throws std::runtime_error "config 'FILE': ..." naming the key.
 evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& path);
+// The config, and which of `keys` ("section.name", not [[stage]] keys) the file leaves out: a run's
+// echo that predates a key (evolve/resume_check.hpp's keys_added_later).
+struct ConfigAndGaps {
+  evolve::ExperimentConfig config;
+  std::vector<std::string> missing;
+};
+ConfigAndGaps load_experiment_config(const std::filesystem::path& path, const std::vector<std::string>& keys);
 // `source` names the text in messages and is the path start_from is relative to.
 evolve::ExperimentConfig parse_experiment_config(const std::string& toml_text, const std::string& source);
 

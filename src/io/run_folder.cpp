@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/certificate_json.hpp"
 #include "io/evolution_csv.hpp"
+#include "evolve/keys_added_later.hpp"
 #include "io/experiment_config_json.hpp"
 #include "io/experiment_config_toml.hpp"
 #include "io/ga_checkpoint.hpp"
@@ -62,10 +63,13 @@ void RunFolder::save_config(const evolve::ExperimentConfig& config) {
   write_file_atomically(dir_ / "config.json", to_json(config).dump(2) + "\n");
 }
 
-std::optional<evolve::ExperimentConfig> RunFolder::load_config() {
+std::optional<evolve::SavedConfig> RunFolder::load_config() {
   const fs::path path = dir_ / "config.json";
   if (!fs::exists(path)) return std::nullopt;
-  return load_experiment_config(path);
+  std::vector<std::string> later;
+  for (const auto& k : evolve::keys_added_later()) later.push_back(k.key);
+  auto [config, missing] = load_experiment_config(path, later);
+  return evolve::SavedConfig{std::move(config), std::move(missing)};
 }
 
 std::string RunFolder::config_name() const { return (dir_ / "config.json").string(); }

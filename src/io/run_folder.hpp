@@ -26,7 +26,7 @@ class RunFolder final : public evolve::RunStore {
   std::filesystem::path folder(const std::string& phase) const;
 
   void save_config(const evolve::ExperimentConfig& config) override;
-  std::optional<evolve::ExperimentConfig> load_config() override;
+  std::optional<evolve::SavedConfig> load_config() override;
   std::string config_name() const override;
   std::optional<ga::GaState> load_checkpoint(const std::string& phase) override;
   void save_generation(const std::string& phase, const ga::GaState& state, std::optional<double> wall_seconds) override;

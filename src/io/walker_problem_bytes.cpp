@@ -40,9 +40,10 @@ void members(S& s, F&& f) {
 template <class S, class F>
   requires std::same_as<std::remove_const_t<S>, evolve::StabilitySettings>
 void members(S& s, F&& f) {
-  auto& [ode_steps, walk_steps, settle_tolerance, orbit_tolerance, multiplier_tolerance, max_period, margin_step, margin_steps] = s;
-  f(ode_steps), f(walk_steps), f(settle_tolerance), f(orbit_tolerance), f(multiplier_tolerance), f(max_period), f(margin_step),
-      f(margin_steps);
+  auto& [ode_steps, walk_steps, settle_tolerance, orbit_tolerance, multiplier_tolerance, max_period, period_rule, margin_step,
+         margin_steps] = s;
+  f(ode_steps), f(walk_steps), f(settle_tolerance), f(orbit_tolerance), f(multiplier_tolerance), f(max_period), f(period_rule),
+      f(margin_step), f(margin_steps);
 }
 
 template <class S, class F>

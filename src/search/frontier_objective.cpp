@@ -16,21 +16,6 @@
 namespace pdw::search {
 namespace {
 
-// |x_N − x_{N−k}|_inf of the walk's last section against the one k strides before.
-double spread(const analysis::GaitSeries& walk, int k) {
-  const auto& x = walk.sections;
-  if (x.size() <= static_cast<std::size_t>(k)) return std::numeric_limits<double>::infinity();
-  return (x.back() - x[x.size() - 1 - static_cast<std::size_t>(k)]).cwiseAbs().maxCoeff();
-}
-
-// The lag 1..max_period the last sections repeat with most closely (the smaller on a tie).
-int closest_lag(const analysis::GaitSeries& walk, int max_period) {
-  int best = 1;
-  for (int k = 2; k <= max_period; ++k)
-    if (spread(walk, k) < spread(walk, best)) best = k;
-  return best;
-}
-
 analysis::AnalysisSettings newton_settings() {
   analysis::AnalysisSettings s;
   s.newton_max_iterations = 12;  // from a settled walk Newton needs 2-4; a walk that has not settled is not reached
@@ -57,10 +42,12 @@ GaitAtSlope gait_at_slope(const Walker& walker, double slope, const GaitCheckSet
     g.failure = "falls after " + std::to_string(g.steps) + " strides (" + walk.failure + ")";
     return g;
   }
-  const int lag = closest_lag(walk, settings.max_period);
-  if (!(spread(walk, lag) <= 10.0 * settings.settle_tolerance)) {
+  // The lag of the closest repeat, not walk_periods' smallest repeating k: docs/frontier.md.
+  const int lag = evolve::closest_lag(walk, settings.max_period);
+  const double spread = evolve::last_section_spread(walk, lag);
+  if (!(spread <= 10.0 * settings.settle_tolerance)) {
     g.failure = "not settled: the last sections repeat at best every " + std::to_string(lag) + " strides, " +
-                significant_text(spread(walk, lag), 3) + " apart";
+                significant_text(spread, 3) + " apart";
     return g;
   }
   const analysis::StrideMap map = evolve::kneed_section_map(k), jacobian = evolve::kneed_section_jacobian(k);

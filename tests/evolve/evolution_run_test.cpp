@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "evolve/resume_check.hpp"
+#include "evolve/stability_fitness.hpp"
 #include "experiment_configs.hpp"
 #include "ga/state_fingerprint.hpp"
 #include "io/experiment_config_toml.hpp"
@@ -146,6 +148,96 @@ TEST(EvolutionRun, AResumedFolderHoldsTheFilesOfTheUninterruptedRun) {
     }
     EXPECT_FALSE(std::getline(timing, line)) << run << ": " << line;
   }
+}
+
+// A run made before stability.max_period scored the orbit of period 1 or 2, the one its walk's last
+// section repeats more closely first: the closest-lag rule over lags 1 and 2 (keys_added_later.hpp).
+// Its echo lacks the key (read back, the key has today's default: RunFolderConfig below); resumed
+// with a config that leaves the key out it goes on with the old rule, says so once, and is the
+// uninterrupted run under the old rule.  The run starts from the 0.12 from-rest walker at 0.1235
+// from theta 0.29 and a push of 0.12, whose walk settles on a period-4 gait (stability_fitness_test):
+// the old rule finds no orbit of its period, today's scores it, so under today's rule it is another run.
+TEST(EvolutionRun, ARunFromBeforeMaxPeriodResumesWithTheRuleItWasMadeWith) {
+  auto config = pdw_test::tiny_config();
+  StartWalker start = pdw_test::shipped_walker("evolved-stability-rest-slope0.12.json");
+  start.walker.slope = config.problem.slope = 0.1235;
+  start.walker.genes.theta = 0.29;
+  start.walker.options.initial_push = 0.12;
+  config.start_from = {start};
+  config.problem.fitness = FitnessMode::stability;
+  config.problem.stability.margin_steps = 1;
+  config.ga.population = 2;
+  config.ga.mutation_rate = 1e-6;  // the children walk the start's period-4 gait too: the resumed generation is scored by the rule
+  config.threads = 1;
+  auto old_rule = config;
+  old_rule.problem.stability.max_period = 2;
+  old_rule.problem.stability.period_rule = PeriodRule::closest_lag;
+
+  ASSERT_NE(stability_score(start.walker, config.problem.sim, config.problem.stability).fitness,
+            stability_score(start.walker, config.problem.sim, old_rule.problem.stability).fitness)
+      << "the rule makes no difference here";
+
+  pdw_test::MemoryStore straight, resumed;
+  const EvolveOutcome a = run_evolution(old_rule, straight);
+  old_rule.ga.generations = 0;
+  run_evolution(old_rule, resumed);
+  resumed.configs.back().problem.stability = config.problem.stability;  // the echo read without the keys
+  resumed.lacks = {"stability.max_period"};
+
+  std::vector<std::string> notes;
+  RunOptions o = resuming();
+  o.on_note = [&](const std::string& note) { notes.push_back(note); };
+  const EvolveOutcome b = run_evolution(config, resumed, o);
+  EXPECT_EQ(notes, std::vector<std::string>{"checkpoint predates stability.max_period: resuming with stability.max_period = 2, "
+                                            "stability.period_rule = \"closest-lag\", the rule it was made with (the orbit of "
+                                            "period 1 or 2, the one the walk's last section repeats more closely first)"});
+  EXPECT_EQ(fingerprint(straight.last("")), fingerprint(resumed.last("")));
+  EXPECT_EQ(to_array(a.walker.genes), to_array(b.walker.genes));
+  EXPECT_EQ(resumed.configs.back().problem.stability.max_period, 2);  // what the run's files now say
+  EXPECT_EQ(resumed.configs.back().problem.stability.period_rule, PeriodRule::closest_lag);
+}
+
+// An echo without a key added later reads as today's default, and the folder says it lacks the key.
+TEST(EvolutionRun, RunFolderConfigNamesTheKeysAddedLaterItsEchoLacks) {
+  const pdw_test::TestFolder dir;
+  const fs::path& base = dir.path();
+  io::RunFolder folder(base);
+  folder.save_config(pdw_test::tiny_config());
+  const auto recent = folder.load_config();
+  ASSERT_TRUE(recent);
+  EXPECT_TRUE(recent->lacks.empty());
+  auto echo = nlohmann::json::parse(read(base / "config.json"));
+  ASSERT_EQ(echo["stability"].erase("max_period") + echo["stability"].erase("period_rule"), 2u);
+  std::ofstream(base / "config.json") << echo.dump(2) << "\n";
+  const auto old = folder.load_config();
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->lacks, std::vector<std::string>{"stability.max_period"});
+  EXPECT_EQ(old->config.problem.stability.max_period, 8);
+}
+
+// Where the echo lacks a key added later, the run has the key's legacy settings, and so has a
+// config that holds today's defaults for them; one that sets them otherwise is refused by name.
+TEST(EvolutionRun, AKeyTheRunPredatesTakesItsLegacySettingsUnlessTheConfigSetsThem) {
+  const SavedConfig saved{pdw_test::tiny_config(), {"stability.max_period"}};
+  const ResumeSettings plain = resume_settings(saved, pdw_test::tiny_config());
+  EXPECT_EQ(plain.run.problem.stability.max_period, 2);
+  EXPECT_EQ(plain.run.problem.stability.period_rule, PeriodRule::closest_lag);
+  EXPECT_EQ(plain.now.problem.stability.max_period, 2);
+  EXPECT_EQ(plain.now.problem.stability.period_rule, PeriodRule::closest_lag);
+  EXPECT_EQ(plain.notes.size(), 1u);
+  EXPECT_TRUE(settings_changed_since(plain.run, plain.now).empty());
+
+  auto four = pdw_test::tiny_config();
+  four.problem.stability.max_period = 4;
+  const ResumeSettings set = resume_settings(saved, four);
+  EXPECT_TRUE(set.notes.empty());
+  EXPECT_EQ(settings_changed_since(set.run, set.now),
+            (std::vector<std::string>{"stability.max_period = 2 in the run, 4 now",
+                                      "stability.period_rule = \"closest-lag\" in the run, \"smallest-repeat\" now"}));
+  // An echo with the key was made with today's rule whatever its value.
+  const ResumeSettings recent = resume_settings({four, {}}, four);
+  EXPECT_EQ(recent.run.problem.stability.max_period, 4);
+  EXPECT_TRUE(recent.notes.empty());
 }
 
 TEST(EvolutionRun, TheConfigJsonARunWritesReproducesItBitForBit) {

@@ -17,15 +17,16 @@ class MemoryStore final : public pdw::evolve::RunStore {
     pdw::evolve::ExperimentConfig config;
   };
   std::vector<pdw::evolve::ExperimentConfig> configs;
+  std::vector<std::string> lacks;  // the keys added later the last config is to lack, as an old echo would
   std::map<std::string, std::vector<pdw::ga::GaState>> generations;  // every save, in order
   std::map<std::string, Kept> winners;
   std::vector<pdw::evolve::CurriculumStep> curriculum;
   std::string promoted = "(none)";
 
   void save_config(const pdw::evolve::ExperimentConfig& c) override { configs.push_back(c); }
-  std::optional<pdw::evolve::ExperimentConfig> load_config() override {
+  std::optional<pdw::evolve::SavedConfig> load_config() override {
     if (configs.empty()) return std::nullopt;
-    return configs.back();
+    return pdw::evolve::SavedConfig{configs.back(), lacks};
   }
   std::string config_name() const override { return "memory:config"; }
   std::optional<pdw::ga::GaState> load_checkpoint(const std::string& phase) override {

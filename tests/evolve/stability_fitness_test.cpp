@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/floquet.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "evolve/stability_fitness.hpp"
+#include "evolve/walk_period.hpp"
 #include "evolve/walker_problem.hpp"
 #include "io/walker_file.hpp"
 #include "kneed/from_genes.hpp"
@@ -180,6 +183,44 @@ TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
   EXPECT_EQ(e.outcome, static_cast<int>(Outcome::walking));
   EXPECT_EQ(parse_fitness_mode("stability"), FitnessMode::stability);
   EXPECT_THROW(parse_fitness_mode("fast"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pdw::evolve
+
+namespace pdw::evolve {
+namespace {
+
+// The ladder's periods before stability.max_period (commit 4e0b6c3^, stability_fitness.cpp), word
+// for word: 1 and 2, the one the walk's last section repeats more closely first.
+std::vector<int> periods_before_max_period(const analysis::GaitSeries& walk) {
+  const auto& x = walk.sections;
+  const auto spread = [&](std::size_t k) {
+    return x.size() > k ? (x.back() - x[x.size() - 1 - k]).cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+  };
+  return spread(2) < spread(1) ? std::vector{2, 1} : std::vector{1, 2};
+}
+
+// A run made before max_period resumes with max_period 2 and the closest-lag rule
+// (keys_added_later.hpp): on the exact walks of walkers of periods 1, 2 and 4, from their starts
+// and cut short, that rule tries the old periods in the old order.  Today's rule with max_period 2
+// is not the old one: a period-1 walk whose multiplier is negative repeats more closely after two
+// steps, which the old rule tried first (Newton on P^2, then reduced).
+TEST(StabilityFitness, TheClosestLagRuleOverTwoLagsIsTheRuleBeforeMaxPeriod) {
+  int walks = 0, differ = 0;
+  for (const char* name : {"slope0.05-push", "slope0.1-push", "evolved-rest-pushfamily-slope0.1", "evolved-stability-rest-slope0.12",
+                           "frontier-push-slope0.23", "frontier-rest-slope0.1431"}) {
+    const Walker w = shipped(name);
+    const KneedWalker k{kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
+    for (int steps : {1, 2, 5, 20, 100}) {
+      const analysis::GaitSeries walk = kneed_gait_series(k, steps);
+      ++walks;
+      EXPECT_EQ(walk_periods(walk, 2, 1e-4, PeriodRule::closest_lag), periods_before_max_period(walk)) << name << ", " << steps;
+      differ += walk_periods(walk, 2, 1e-4) != periods_before_max_period(walk);
+    }
+  }
+  EXPECT_EQ(walks, 30);
+  EXPECT_GT(differ, 0) << "max_period 2 under today's rule is the old rule on these walks";
 }
 
 }  // namespace
