@@ -5,8 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/fixed_point.hpp"
-#include "analysis/floquet.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "evolve/walk_period.hpp"
@@ -17,34 +16,10 @@
 namespace pdw::evolve {
 namespace {
 
-struct Orbit {
-  bool found = false;
-  Eigen::VectorXd x;
-  double max_multiplier = std::numeric_limits<double>::quiet_NaN();
-  std::string failure;
-};
-
-// Newton on P^k from `guess` and the orbit's multipliers; `differentiated` as find_fixed_point's.
-Orbit orbit_of(const analysis::StrideMap& map, const Eigen::VectorXd& guess, int k, const analysis::AnalysisSettings& settings,
-               const analysis::StrideMap* differentiated = nullptr) {
-  const analysis::FixedPointResult r = analysis::find_fixed_point(map, guess, k, settings, differentiated);
-  Orbit o;
-  if (!r.converged) {
-    o.failure = "no period-" + std::to_string(k) + " orbit: " + r.failure;
-    return o;
-  }
-  const analysis::FloquetMultipliers m = analysis::floquet_multipliers(r.jacobian, settings);
-  if (!m.ok) {
-    o.failure = "multipliers: " + m.failure;
-    return o;
-  }
-  return {true, r.fixed_point, m.max_modulus, ""};
-}
-
 // The exact model's orbit, with its exact Jacobian and the analyser's clean-stride settings.
-Orbit exact_orbit_of(const KneedWalker& walker, const Eigen::VectorXd& guess, int k) {
+analysis::PeriodicOrbit exact_orbit_of(const KneedWalker& walker, const Eigen::VectorXd& guess, int k) {
   const analysis::StrideMap map = kneed_section_map(walker), jacobian = kneed_section_jacobian(walker);
-  return orbit_of(map, guess, k, analysis::AnalysisSettings{}, &jacobian);
+  return analysis::periodic_orbit(map, guess, k, analysis::AnalysisSettings{}, &jacobian);
 }
 
 // The GaitSeries' word for how a walk ended, as the simulation's outcome.
@@ -97,35 +72,36 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
   // period-k orbit beside it, which is not the walker's gait), else of the next closest; reduced to
   // a divisor's when it is one; the ODE walker's of the same period from where its walk got to; and
   // the two the same.
-  Orbit exact;
+  analysis::PeriodicOrbit exact;
   int period = 0;
   for (int k_try : walk_periods(walk, settings.max_period, settings.settle_tolerance, settings.period_rule)) {
     exact = exact_orbit_of(k, walk.sections.back(), k_try);
-    if (!exact.found) continue;
-    period = reduced_period(analysis::orbit_points(kneed_section_map(k), exact.x, k_try), k_try,
+    if (!exact.found()) continue;
+    period = reduced_period(analysis::orbit_points(kneed_section_map(k), exact.newton.fixed_point, k_try), k_try,
                             analysis::AnalysisSettings{}.periodicity_tolerance);
     if (period != k_try) {
-      exact = exact_orbit_of(k, exact.x, period);
-      if (!exact.found) period = 0;
+      exact = exact_orbit_of(k, exact.newton.fixed_point, period);
+      if (!exact.found()) period = 0;
     }
     break;
   }
-  if (!exact.found) {
+  if (!exact.found()) {
     s.failure = "the exact model has " + exact.failure;
     return s;
   }
-  s.exact_max_multiplier = exact.max_multiplier;
+  s.exact_max_multiplier = exact.multipliers.max_modulus;
   const analysis::StrideMap ode_map = walker_stride_map(walker, sim);
-  const Orbit on_ode = orbit_of(ode_map, ode.sections.back(), period, walker_analysis_settings());
-  if (!on_ode.found) {
+  const analysis::PeriodicOrbit on_ode = analysis::periodic_orbit(ode_map, ode.sections.back(), period, walker_analysis_settings());
+  if (!on_ode.found()) {
     s.failure = "the ODE walker has " + on_ode.failure;
     return s;
   }
-  s.ode_max_multiplier = on_ode.max_multiplier;
-  const auto exact_points = analysis::orbit_points(kneed_section_map(k), exact.x, period);
-  s.end_distance = std::max(analysis::distance_to_nearest(ode.sections.back(), analysis::orbit_points(ode_map, on_ode.x, period)),
+  s.ode_max_multiplier = on_ode.multipliers.max_modulus;
+  const Eigen::VectorXd& ode_x = on_ode.newton.fixed_point;
+  const auto exact_points = analysis::orbit_points(kneed_section_map(k), exact.newton.fixed_point, period);
+  s.end_distance = std::max(analysis::distance_to_nearest(ode.sections.back(), analysis::orbit_points(ode_map, ode_x, period)),
                             analysis::distance_to_nearest(walk.sections.back(), exact_points));
-  s.orbit_distance = analysis::distance_to_nearest(on_ode.x, exact_points);
+  s.orbit_distance = analysis::distance_to_nearest(ode_x, exact_points);
   const double multiplier_difference = std::fabs(s.ode_max_multiplier - s.exact_max_multiplier);
   if (!(s.end_distance <= settings.settle_tolerance)) {
     s.failure = "the walks do not settle on their period-" + std::to_string(period) + " orbits: one ends " +
@@ -145,12 +121,12 @@ StabilityScore stability_score(const Walker& walker, const SimSettings& sim, con
   // Rung 4: up the slope along the branch, each orbit Newton's guess for the next, while it stays stable.
   if (s.max_multiplier < 1.0) {
     KneedWalker up = k;
-    Eigen::VectorXd x = exact.x;
+    Eigen::VectorXd x = exact.newton.fixed_point;
     for (int i = 1; i <= settings.margin_steps; ++i) {
       up.mechanism.slope = k.mechanism.slope + i * settings.margin_step;
-      const Orbit next = exact_orbit_of(up, x, s.period);
-      if (!next.found || !(next.max_multiplier < 1.0)) break;
-      x = next.x;
+      const analysis::PeriodicOrbit next = exact_orbit_of(up, x, s.period);
+      if (!next.found() || !(next.multipliers.max_modulus < 1.0)) break;
+      x = next.newton.fixed_point;
       s.stable_margin = i * settings.margin_step;
     }
     if (settings.margin_steps > 0) s.fitness += s.stable_margin / (settings.margin_step * settings.margin_steps);

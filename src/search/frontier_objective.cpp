@@ -6,8 +6,7 @@
 #include <stdexcept>
 
 #include "analysis/energetics.hpp"
-#include "analysis/fixed_point.hpp"
-#include "analysis/floquet.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "core/number_text.hpp"
 #include "evolve/kneed_walk.hpp"
 #include "evolve/walk_period.hpp"
@@ -52,24 +51,24 @@ GaitAtSlope gait_at_slope(const Walker& walker, double slope, const GaitCheckSet
   }
   const analysis::StrideMap map = evolve::kneed_section_map(k), jacobian = evolve::kneed_section_jacobian(k);
   const analysis::AnalysisSettings newton = newton_settings();
-  analysis::FixedPointResult orbit = analysis::find_fixed_point(map, walk.sections.back(), lag, newton, &jacobian);
-  if (!orbit.converged) {
-    g.failure = "no period-" + std::to_string(lag) + " orbit from the walk's end: " + orbit.failure;
+  analysis::PeriodicOrbit orbit = analysis::periodic_orbit(map, walk.sections.back(), lag, newton, &jacobian);
+  if (!orbit.newton.converged) {
+    g.failure = "no period-" + std::to_string(lag) + " orbit from the walk's end: " + orbit.newton.failure;
     return g;
   }
-  auto points = analysis::orbit_points(map, orbit.fixed_point, lag);
+  auto points = analysis::orbit_points(map, orbit.newton.fixed_point, lag);
   g.period = evolve::reduced_period(points, lag, newton.periodicity_tolerance);
   if (g.period != lag) {
-    orbit = analysis::find_fixed_point(map, orbit.fixed_point, g.period, newton, &jacobian);
-    if (!orbit.converged) {
-      g.failure = "no period-" + std::to_string(g.period) + " orbit: " + orbit.failure;
+    orbit = analysis::periodic_orbit(map, orbit.newton.fixed_point, g.period, newton, &jacobian);
+    if (!orbit.newton.converged) {
+      g.failure = orbit.failure;
       return g;
     }
-    points = analysis::orbit_points(map, orbit.fixed_point, g.period);
+    points = analysis::orbit_points(map, orbit.newton.fixed_point, g.period);
   }
-  const analysis::FloquetMultipliers m = analysis::floquet_multipliers(orbit.jacobian, newton);
+  const analysis::FloquetMultipliers& m = orbit.multipliers;
   if (!m.ok) {
-    g.failure = "multipliers: " + m.failure;
+    g.failure = orbit.failure;
     return g;
   }
   g.max_multiplier = m.max_modulus;

@@ -12,8 +12,7 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 
-#include "analysis/fixed_point.hpp"
-#include "analysis/floquet.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "core/number_text.hpp"
 #include "core/thread_pool.hpp"
 #include "evolve/kneed_walk.hpp"
@@ -44,9 +43,9 @@ MassDistribution distribution_of(const kneed::Mechanism& m) {
   return d;
 }
 
-analysis::FixedPointResult exact_orbit(const evolve::KneedWalker& k, const Eigen::VectorXd& guess, int period) {
+analysis::PeriodicOrbit exact_orbit(const evolve::KneedWalker& k, const Eigen::VectorXd& guess, int period) {
   const analysis::StrideMap map = evolve::kneed_section_map(k), jacobian = evolve::kneed_section_jacobian(k);
-  return analysis::find_fixed_point(map, guess, period, analysis::AnalysisSettings{}, &jacobian);
+  return analysis::periodic_orbit(map, guess, period, analysis::AnalysisSettings{}, &jacobian);
 }
 
 double cost_of(double energy_lost, double length, const kneed::Mechanism& m) {
@@ -71,16 +70,17 @@ void walk_and_orbit(MassPoint& p, const MassParetoSettings& settings) {
     p.failure = "the walk from the start ended after " + std::to_string(p.steps) + " steps (" + walk.failure + ")";
     return;
   }
-  analysis::FixedPointResult orbit;
+  analysis::PeriodicOrbit found;
   int period = 0;
   for (int k_try : evolve::walk_periods(walk, settings.max_period, settings.settle_tolerance)) {
-    orbit = exact_orbit(k, walk.sections.back(), k_try);
-    if (!orbit.converged) continue;
-    period = evolve::reduced_period(analysis::orbit_points(evolve::kneed_section_map(k), orbit.fixed_point, k_try), k_try,
+    found = exact_orbit(k, walk.sections.back(), k_try);
+    if (!found.newton.converged) continue;
+    period = evolve::reduced_period(analysis::orbit_points(evolve::kneed_section_map(k), found.newton.fixed_point, k_try), k_try,
                                     analysis::AnalysisSettings{}.periodicity_tolerance);
-    if (period != k_try) orbit = exact_orbit(k, orbit.fixed_point, period);
+    if (period != k_try) found = exact_orbit(k, found.newton.fixed_point, period);
     break;
   }
+  const analysis::FixedPointResult& orbit = found.newton;
   if (!orbit.converged) {
     p.failure = "no orbit of the walk's period: " + orbit.failure;
     return;
@@ -92,7 +92,7 @@ void walk_and_orbit(MassPoint& p, const MassParetoSettings& settings) {
                 significant_text(end_distance, 3) + " from it";
     return;
   }
-  const analysis::FloquetMultipliers m = analysis::floquet_multipliers(orbit.jacobian, analysis::AnalysisSettings{});
+  const analysis::FloquetMultipliers& m = found.multipliers;
   if (!m.ok || !(m.max_modulus < 1.0)) {
     p.failure = m.ok ? "unstable orbit: max |λ| " + significant_text(m.max_modulus, 4) : "multipliers: " + m.failure;
     return;

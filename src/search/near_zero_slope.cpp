@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "analysis/fixed_point.hpp"
-#include "analysis/floquet.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "core/number_text.hpp"
 
 namespace pdw::search {
@@ -23,19 +22,16 @@ Solve solve_at(const analysis::StrideMapFamily& family, double slope, const Eige
   const analysis::StrideMap map = family.at(slope);
   analysis::StrideMap differentiated;
   if (family.differentiated) differentiated = family.differentiated(slope);
-  s.orbit = analysis::find_fixed_point(map, guess, period, settings.analysis, family.differentiated ? &differentiated : nullptr);
-  if (!s.orbit.converged) {
-    s.why = s.orbit.failure;
+  analysis::PeriodicOrbit o =
+      analysis::periodic_orbit(map, guess, period, settings.analysis, family.differentiated ? &differentiated : nullptr);
+  s.orbit = std::move(o.newton);
+  if (!o.found()) {
+    s.why = o.failure;
     return s;
   }
-  const analysis::FloquetMultipliers m = analysis::floquet_multipliers(s.orbit.jacobian, settings.analysis);
-  if (!m.ok) {
-    s.why = "multipliers: " + m.failure;
-    return s;
-  }
-  s.max_multiplier = m.max_modulus;
-  if (settings.stable_only && !(m.max_modulus < 1.0)) {
-    s.why = "unstable: max |λ| " + significant_text(m.max_modulus, 4);
+  s.max_multiplier = o.multipliers.max_modulus;
+  if (settings.stable_only && !(s.max_multiplier < 1.0)) {
+    s.why = "unstable: max |λ| " + significant_text(s.max_multiplier, 4);
     return s;
   }
   s.ok = true;
