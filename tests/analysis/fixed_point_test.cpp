@@ -7,6 +7,7 @@
 #include <complex>
 
 #include "analysis/floquet.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "shared/stride_maps.hpp"
 
 namespace pdw::analysis {
@@ -19,6 +20,29 @@ Eigen::VectorXd v(std::initializer_list<double> values) {
   int i = 0;
   for (double value : values) x(i++) = value;
   return x;
+}
+
+// periodic_orbit is Newton and the multipliers of the Jacobian it ends with: on P^2 of a linear map
+// the fixed point and the squares of its eigenvalues; a map that fails names the period and why.
+TEST(PeriodicOrbit, IsNewtonOnPkAndTheMultipliersOfItsJacobian) {
+  Eigen::Matrix2d a;
+  a << 0.5, 0.2, 0.0, -0.3;
+  const Eigen::Vector2d c(1.0, -2.0);
+  const auto map = ok_map([=](const Eigen::VectorXd& x) -> Eigen::VectorXd { return a * (x - c) + c; });
+  const PeriodicOrbit o = periodic_orbit(map, v({3.0, 4.0}), 2, {});
+  ASSERT_TRUE(o.found()) << o.failure;
+  EXPECT_EQ(o.failure, "");
+  EXPECT_NEAR((o.newton.fixed_point - c).lpNorm<Eigen::Infinity>(), 0.0, 1e-12);
+  const FixedPointResult r = find_fixed_point(map, v({3.0, 4.0}), 2, {});
+  EXPECT_EQ(o.newton.fixed_point, r.fixed_point);
+  EXPECT_EQ(o.multipliers.max_modulus, floquet_multipliers(r.jacobian, {}).max_modulus);
+  EXPECT_NEAR(o.multipliers.max_modulus, 0.25, 1e-9);  // 0.5^2
+
+  const StrideMap falls = [](const Eigen::VectorXd&) { return StrideOutcome::fell("fell forward"); };
+  const PeriodicOrbit none = periodic_orbit(falls, v({3.0, 4.0}), 3, {});
+  EXPECT_FALSE(none.found());
+  EXPECT_EQ(none.failure, "no period-3 orbit: " + none.newton.failure);
+  EXPECT_NE(none.newton.failure.find("fell forward"), std::string::npos) << none.newton.failure;
 }
 
 TEST(FixedPoint, LinearMapWithRealEigenvalues) {
