@@ -17,7 +17,8 @@ const std::vector<KeyAddedLater>& keys_added_later() {
   static const std::vector<KeyAddedLater> rows{
       {"stability.max_period",
        {{"stability.max_period", "2"}, {"stability.period_rule", "closest-lag"}},
-       "the orbit of period 1 or 2, the one the walk's last section repeats more closely first"},
+       "the orbit of period 1 or 2, the one the walk's last section repeats more closely first",
+       [](const ExperimentConfig& c) { return c.problem.fitness == FitnessMode::stability; }},
   };
   return rows;
 }
@@ -26,11 +27,29 @@ void set_legacy(ExperimentConfig& config, const KeyAddedLater& row) {
   for (const auto& [key, text] : row.legacy) set_from_flag(config, key, key, text);
 }
 
+namespace {
+
+const ConfigField& field_of(const std::string& key) {
+  const ConfigField* f = find_config_field(key);
+  if (!f) throw std::logic_error("keys_added_later: no config field '" + key + "'");
+  return *f;
+}
+
+}  // namespace
+
 bool has_defaults(const ExperimentConfig& config, const KeyAddedLater& row) {
   return std::ranges::all_of(row.legacy, [&](const auto& setting) {
-    const ConfigField* f = find_config_field(setting.first);
-    if (!f) throw std::logic_error("keys_added_later: no config field '" + setting.first + "'");
-    return setting_text(f->get(config)) == setting_text(f->paper);
+    const ConfigField& f = field_of(setting.first);
+    return setting_text(f.get(config)) == setting_text(f.paper);
+  });
+}
+
+bool has_legacy(const ExperimentConfig& config, const KeyAddedLater& row) {
+  ExperimentConfig legacy = config;
+  set_legacy(legacy, row);
+  return std::ranges::all_of(row.legacy, [&](const auto& setting) {
+    const ConfigField& f = field_of(setting.first);
+    return setting_text(f.get(config)) == setting_text(f.get(legacy));
   });
 }
 

@@ -5,6 +5,7 @@
 // key added later whose default changes what a run does has a row here: the settings that
 // reproduce a run made before it.  A key whose default is what runs before it did needs no row.
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,7 @@ struct KeyAddedLater {
   // and any added with it later whose default is not that run's either.
   std::vector<std::pair<std::string, std::string>> legacy;
   std::string rule;  // what the run did then, in words
+  std::function<bool(const ExperimentConfig&)> matters;  // the runs the key changes (others resume as they are)
 };
 
 // In the order the keys were added.
@@ -26,7 +28,8 @@ const std::vector<KeyAddedLater>& keys_added_later();
 
 // `config` with the legacy settings of `row`; throws SettingError should a row's value be bad.
 void set_legacy(ExperimentConfig& config, const KeyAddedLater& row);
-// Whether `config` holds today's defaults for every setting of `row`'s legacy list.
+// Whether `config` holds today's defaults, or the legacy values, for every setting of `row`'s list.
 bool has_defaults(const ExperimentConfig& config, const KeyAddedLater& row);
+bool has_legacy(const ExperimentConfig& config, const KeyAddedLater& row);
 
 }  // namespace pdw::evolve

@@ -58,14 +58,19 @@ std::vector<std::string> settings_changed_since(const ExperimentConfig& run, con
 ResumeSettings resume_settings(const SavedConfig& saved, const ExperimentConfig& now) {
   ResumeSettings r{saved.config, now, {}};
   for (const auto& row : keys_added_later()) {
-    if (std::ranges::find(saved.lacks, row.key) == saved.lacks.end()) continue;
-    set_legacy(r.run, row);
-    if (!has_defaults(r.now, row)) continue;
+    if (!row.matters(r.run)) continue;
+    const bool predates = std::ranges::find(saved.lacks, row.key) != saved.lacks.end();
+    if (predates) set_legacy(r.run, row);
+    else if (!has_legacy(r.run, row)) continue;  // a run of today's rule
+    if (!has_defaults(r.now, row)) continue;     // the config says otherwise: settings_changed_since names it
     set_legacy(r.now, row);
     std::string settings;
     for (const auto& [key, text] : row.legacy)
       settings += (settings.empty() ? "" : ", ") + key + " = " + setting_text(find_config_field(key)->get(r.now));
-    r.notes.push_back("checkpoint predates " + row.key + ": resuming with " + settings + ", the rule it was made with (" + row.rule + ")");
+    r.notes.push_back(predates ? "checkpoint predates " + row.key + ": resuming with " + settings + ", the rule it was made with (" +
+                                     row.rule + ")"
+                               : "the run was made with the rule before " + row.key + ": resuming with " + settings + " (" +
+                                     row.rule + ")");
   }
   return r;
 }

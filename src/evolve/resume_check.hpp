@@ -21,11 +21,13 @@ namespace pdw::evolve {
 // in the order of a config file; empty when the run may be resumed with `now`.
 std::vector<std::string> settings_changed_since(const ExperimentConfig& run, const ExperimentConfig& now);
 
-// The run's settings and the settings to resume it with: where the run's echo lacks a key added
-// later (saved.lacks), the run has that key's legacy settings, and so has `now` where it holds
-// today's defaults for them (a config from before the key, or one that leaves it out), each such
-// key said in a note: "checkpoint predates K: resuming with K = V, ..., the rule it was made with
-// (RULE)".  A `now` that sets them otherwise keeps its values, and settings_changed_since names them.
+// The run's settings and the settings to resume it with.  For each key added later that matters to
+// the run (keys_added_later.hpp): where the run's echo lacks it (saved.lacks) the run has the key's
+// legacy settings; and a run with them (from its echo's time, or resumed so before) is resumed with
+// them when `now` holds today's defaults for them (a config from before the key, or one that leaves
+// it out), said in a note: "checkpoint predates K: resuming with K = V, ..., the rule it was made with
+// (RULE)", or "the run was made with the rule before K: ...".  A `now` that sets them otherwise keeps
+// its values, and settings_changed_since names them.
 struct ResumeSettings {
   ExperimentConfig run, now;
   std::vector<std::string> notes;

@@ -215,21 +215,32 @@ TEST(EvolutionRun, RunFolderConfigNamesTheKeysAddedLaterItsEchoLacks) {
   EXPECT_EQ(old->config.problem.stability.max_period, 8);
 }
 
-// Where the echo lacks a key added later, the run has the key's legacy settings, and so has a
-// config that holds today's defaults for them; one that sets them otherwise is refused by name.
+// Where the echo of a stability run lacks a key added later, the run has the key's legacy settings,
+// and so has a config that holds today's defaults for them, on this resume and the next (the echo
+// then holds them); a config that sets them otherwise is refused by name; a run the key does not
+// change (distance fitness) resumes as it is.
 TEST(EvolutionRun, AKeyTheRunPredatesTakesItsLegacySettingsUnlessTheConfigSetsThem) {
-  const SavedConfig saved{pdw_test::tiny_config(), {"stability.max_period"}};
-  const ResumeSettings plain = resume_settings(saved, pdw_test::tiny_config());
+  auto stability = pdw_test::tiny_config();
+  stability.problem.fitness = FitnessMode::stability;
+  const ResumeSettings plain = resume_settings({stability, {"stability.max_period"}}, stability);
   EXPECT_EQ(plain.run.problem.stability.max_period, 2);
   EXPECT_EQ(plain.run.problem.stability.period_rule, PeriodRule::closest_lag);
   EXPECT_EQ(plain.now.problem.stability.max_period, 2);
   EXPECT_EQ(plain.now.problem.stability.period_rule, PeriodRule::closest_lag);
-  EXPECT_EQ(plain.notes.size(), 1u);
+  ASSERT_EQ(plain.notes.size(), 1u);
+  EXPECT_EQ(plain.notes[0].rfind("checkpoint predates stability.max_period: resuming with stability.max_period = 2, ", 0), 0u);
   EXPECT_TRUE(settings_changed_since(plain.run, plain.now).empty());
 
-  auto four = pdw_test::tiny_config();
+  const ResumeSettings next = resume_settings({plain.now, {}}, stability);
+  EXPECT_TRUE(settings_changed_since(next.run, next.now).empty());
+  EXPECT_EQ(next.now.problem.stability.max_period, 2);
+  EXPECT_EQ(next.notes, std::vector<std::string>{"the run was made with the rule before stability.max_period: resuming with "
+                                                 "stability.max_period = 2, stability.period_rule = \"closest-lag\" (the orbit "
+                                                 "of period 1 or 2, the one the walk's last section repeats more closely first)"});
+
+  auto four = stability;
   four.problem.stability.max_period = 4;
-  const ResumeSettings set = resume_settings(saved, four);
+  const ResumeSettings set = resume_settings({stability, {"stability.max_period"}}, four);
   EXPECT_TRUE(set.notes.empty());
   EXPECT_EQ(settings_changed_since(set.run, set.now),
             (std::vector<std::string>{"stability.max_period = 2 in the run, 4 now",
@@ -238,6 +249,12 @@ TEST(EvolutionRun, AKeyTheRunPredatesTakesItsLegacySettingsUnlessTheConfigSetsTh
   const ResumeSettings recent = resume_settings({four, {}}, four);
   EXPECT_EQ(recent.run.problem.stability.max_period, 4);
   EXPECT_TRUE(recent.notes.empty());
+
+  const auto distance = pdw_test::tiny_config();
+  const ResumeSettings paper = resume_settings({distance, {"stability.max_period"}}, distance);
+  EXPECT_EQ(paper.run.problem.stability.max_period, 8);
+  EXPECT_EQ(paper.now.problem.stability.max_period, 8);
+  EXPECT_TRUE(paper.notes.empty());
 }
 
 TEST(EvolutionRun, TheConfigJsonARunWritesReproducesItBitForBit) {
