@@ -33,6 +33,8 @@ evolve::WalkerProblemSettings unusual_settings() {
   s.sim.scene_interval = 0.04;
   s.sim.section_samples = true;
   s.stages = {{6.0, 0, {1, 2, 3, 4, 5}}, {12.0, 7, {0.5, 0.25, 0.125, 0.0625, 1e-300}}};
+  s.stability.max_period = 2;
+  s.stability.period_rule = evolve::PeriodRule::closest_lag;  // a run resumed with the rule before max_period
   return s;
 }
 
@@ -51,6 +53,8 @@ TEST(WalkerProblemBytes, EveryMemberRoundTripsBitForBit) {
   ASSERT_EQ(back.stages.size(), 2u);
   EXPECT_EQ(back.stages[1].max_steps, 7);
   EXPECT_EQ(back.stages[1].weights.rho, 1e-300);
+  EXPECT_EQ(back.stability.max_period, 2);
+  EXPECT_EQ(back.stability.period_rule, evolve::PeriodRule::closest_lag);
   // And differs from the defaults' encoding, so the comparison above can fail.
   EXPECT_NE(walker_problem_bytes(evolve::WalkerProblemSettings{}), bytes);
 }
