@@ -10,7 +10,8 @@
 //   + 1                                            the same orbit in both models: Newton finds the
 //                                                  exact model's orbit of the walk's period (the
 //                                                  smallest k <= max_period its last sections repeat
-//                                                  with, else the closest two) from that walk's last section
+//                                                  with, else the closest two; period_rule: walk_period.hpp)
+//                                                  from that walk's last section
 //                                                  and the ODE walker's of that period from its
 //                                                  walk's last section; each walk ended on its
 //                                                  orbit (within settle_tolerance: it converges
