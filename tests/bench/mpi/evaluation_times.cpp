@@ -79,7 +79,7 @@ class SnapshotStore final : public pdw::evolve::RunStore {
   std::vector<Snapshot> snapshots;
 
   void save_config(const pdw::evolve::ExperimentConfig& c) override { folder_.save_config(c); }
-  std::optional<pdw::evolve::ExperimentConfig> load_config() override { return folder_.load_config(); }
+  std::optional<pdw::evolve::SavedConfig> load_config() override { return folder_.load_config(); }
   std::string config_name() const override { return folder_.config_name(); }
   std::optional<pdw::ga::GaState> load_checkpoint(const std::string& phase) override { return folder_.load_checkpoint(phase); }
   void save_generation(const std::string& phase, const pdw::ga::GaState& state, std::optional<double> wall) override {
