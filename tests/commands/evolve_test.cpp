@@ -26,7 +26,8 @@ TEST(EvolveCommand, TheFieldsGoOverTheConfigAndTheRunFillsItsFolder) {
   r.out = dir / "run";
   int generations = 0, phases = 0;
   pdw::commands::EvolveProgress progress{[&](const pdw::evolve::GenerationProgress&) { ++generations; },
-                                         [&](const std::string&) { ++phases; }};
+                                         [&](const std::string&) { ++phases; },
+                                         {}};
   const auto e = evolve(r, progress);
   EXPECT_EQ(e.config.seed, 5u);
   EXPECT_EQ(e.config.threads, 1u);
