@@ -48,14 +48,14 @@ Figure generation_figure(const std::string& name, const GenerationData& data,
   if (data.generation.back() - data.generation.front() <= 10) b.command("set xtics 1");
   int tag = 1;
   if (!data.stage.empty()) {
-    b.command("set label " + std::to_string(tag) + " " + quoted("stage " + data.stage.front()) + " at " +
+    b.command("set label " + std::to_string(tag) + " " + single_quoted("stage " + data.stage.front()) + " at " +
               number(data.generation.front()) + ", graph " + label_height(tag) + " offset 0.5,0 textcolor rgb '#636363'");
     ++tag;
   }
   for (const auto& boundary : boundaries) {
     b.command("set arrow " + std::to_string(tag) + " from " + number(boundary.at) + ", graph 0 to " +
               number(boundary.at) + ", graph 1 nohead dashtype 2 linecolor rgb '#636363'");
-    b.command("set label " + std::to_string(tag) + " " + quoted("stage " + boundary.stage) + " at " +
+    b.command("set label " + std::to_string(tag) + " " + single_quoted("stage " + boundary.stage) + " at " +
               number(boundary.at) + ", graph " + label_height(tag) + " offset 0.5,0 textcolor rgb '#636363'");
     ++tag;
   }
@@ -67,7 +67,7 @@ Figure generation_figure(const std::string& name, const GenerationData& data,
     }
     const int block = b.add_block("generation " + curve.label, {data.generation, curve.values});
     b.plot("data " + index(block) + " using 1:2 with linespoints pointtype 7 pointsize 0.5 linewidth 1.5 "
-           "linecolor rgb '" + kColours[c % std::size(kColours)] + "' title " + quoted(curve.label));
+           "linecolor rgb '" + kColours[c % std::size(kColours)] + "' title " + single_quoted(curve.label));
   }
   return b.finish();
 }

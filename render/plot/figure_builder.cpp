@@ -42,9 +42,9 @@ int FigureBuilder::add_block(std::string_view comment,
 }
 
 void FigureBuilder::command(std::string line) { commands_.push_back(std::move(line)); }
-void FigureBuilder::title(std::string_view text) { command("set title " + quoted(text)); }
-void FigureBuilder::xlabel(std::string_view text) { command("set xlabel " + quoted(text)); }
-void FigureBuilder::ylabel(std::string_view text) { command("set ylabel " + quoted(text)); }
+void FigureBuilder::title(std::string_view text) { command("set title " + single_quoted(text)); }
+void FigureBuilder::xlabel(std::string_view text) { command("set xlabel " + single_quoted(text)); }
+void FigureBuilder::ylabel(std::string_view text) { command("set ylabel " + single_quoted(text)); }
 void FigureBuilder::plot(std::string element) { elements_.push_back(std::move(element)); }
 
 Figure FigureBuilder::finish() const {
@@ -60,7 +60,7 @@ Figure FigureBuilder::finish() const {
   s += "if (exists('ARG0')) { i = strlen(ARG0); "
        "while (i > 0 && ARG0[i:i] ne '/') { i = i - 1 }; "
        "if (i > 0) { dir = ARG0[1:i] } }\n";
-  s += "data = dir." + quoted(name_ + ".dat") + "\n\n";
+  s += "data = dir." + single_quoted(name_ + ".dat") + "\n\n";
   s += "set grid\n";
   for (const auto& c : commands_) s += c + "\n";
   std::string plot = "plot ";
@@ -74,12 +74,12 @@ Figure FigureBuilder::finish() const {
         std::to_string(options_.size.width) + "," + std::to_string(options_.size.height);
     s += "\n";
     if (f == Format::png) {
-      s += "set terminal pngcairo size " + size + " noenhanced font " + quoted(options_.font) + "\n";
+      s += "set terminal pngcairo size " + size + " noenhanced font " + single_quoted(options_.font) + "\n";
     } else {
-      s += "set terminal svg size " + size + " noenhanced font " + quoted(options_.font) +
+      s += "set terminal svg size " + size + " noenhanced font " + single_quoted(options_.font) +
            " background rgb 'white'\n";
     }
-    s += "set output dir." + quoted(name_ + "." + std::string(extension(f))) + "\n";
+    s += "set output dir." + single_quoted(name_ + "." + std::string(extension(f))) + "\n";
     s += first ? plot + "\n" : "replot\n";
     first = false;
   }

@@ -23,8 +23,8 @@ Figure frontier_figure(const std::string& name, const std::vector<FrontierPoint>
   }
   const int block = b.add_block("slope max_multiplier", {x, y});
   b.plot("data " + index(block) + " using 1:2 with linespoints pointtype 7 pointsize 0.8 linecolor rgb '#3182bd' title " +
-         quoted("best walker reached from its start"));
-  b.plot("1 with lines dashtype 2 linecolor rgb '#b2182b' title " + quoted("|multiplier| = 1"));
+         single_quoted("best walker reached from its start"));
+  b.plot("1 with lines dashtype 2 linecolor rgb '#b2182b' title " + single_quoted("|multiplier| = 1"));
   return b.finish();
 }
 

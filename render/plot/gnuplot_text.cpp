@@ -4,7 +4,7 @@
 
 namespace pdw::plot {
 
-std::string quoted(std::string_view text) {
+std::string single_quoted(std::string_view text) {
   std::string out;
   out.reserve(text.size() + 2);
   out += '\'';

@@ -14,7 +14,7 @@ namespace pdw::plot {
 
 // 'text' with ' doubled.  A script command is one line, so control characters (newline, tab, ...)
 // become spaces.
-std::string quoted(std::string_view text);
+std::string single_quoted(std::string_view text);
 
 // Shortest text that reads back to the same double; NaN and infinities as "NaN" (gnuplot skips
 // such points rather than failing).

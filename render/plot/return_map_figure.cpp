@@ -85,7 +85,7 @@ Figure return_map_figure(const std::string& name, const ReturnMapData& data,
     const int block = b.add_block(data.marks_label + ": x(n) x(n+1)", {mx, my});
     b.plot("data " + index(block) +
            " using 1:2 with points pointtype 12 pointsize 3 linewidth 2 linecolor rgb '#000000' title " +
-           quoted(data.marks_label));
+           single_quoted(data.marks_label));
   }
   return b.finish();
 }

@@ -27,13 +27,13 @@ Figure step_series_figure(const std::string& name, const StepSeries& series,
     const double at = *series.transient_steps + 0.5;
     b.command("set arrow 1 from " + number(at) + ", graph 0 to " + number(at) +
               ", graph 1 nohead dashtype 2 linecolor rgb '#e6550d'");
-    b.command("set label 1 " + quoted("end of transient (" + std::to_string(*series.transient_steps) +
+    b.command("set label 1 " + single_quoted("end of transient (" + std::to_string(*series.transient_steps) +
                                       " steps)") +
               " at " + number(at) + ", graph 0.95 offset 0.5,0 textcolor rgb '#e6550d'");
   }
   b.plot("data " + index(block) +
          " using 1:2 with linespoints pointtype 7 pointsize 0.6 linecolor rgb '#3182bd' title " +
-         quoted(series.quantity));
+         single_quoted(series.quantity));
   return b.finish();
 }
 

@@ -63,7 +63,7 @@ Figure bifurcation_figure(const std::string& name, const SweepSummary& s, int co
   const std::string quantity = quantity_label(s, coordinate);
   FigureBuilder b(name, "bifurcation diagram: " + quantity + " against slope", options);
   b.title("Bifurcation diagram: " + quantity + " against slope");
-  b.command("set xlabel " + quoted("slope (rad)") + " offset 0,0.8");  // clear of the key below
+  b.command("set xlabel " + single_quoted("slope (rad)") + " offset 0,0.8");  // clear of the key below
   b.ylabel(coordinate < 0 ? "step period" : quantity + " just after heel strike");
   // Below the plot, several entries a row: the diagram keeps the full width.
   b.command("set key outside below center horizontal nobox Left reverse width 1 samplen 2");
@@ -82,7 +82,7 @@ Figure bifurcation_figure(const std::string& name, const SweepSummary& s, int co
       const std::string label = s.kept_steps > 0 ? "free walk: last " + std::to_string(s.kept_steps) + " steps per slope"
                                                  : "free walk";
       b.plot("data " + index(block) + " using 1:2 with points pointtype 7 pointsize 0.25 linecolor rgb '#444444' title " +
-             quoted(label));
+             single_quoted(label));
       drawn = true;
     }
   }
@@ -107,7 +107,7 @@ Figure bifurcation_figure(const std::string& name, const SweepSummary& s, int co
                                         " orbit: slope " + quantity,
                                     {line.x, line.y});
       const bool first = titled.insert({branch.period, stable}).second;
-      const std::string title = first ? "title " + quoted("period " + std::to_string(branch.period) +
+      const std::string title = first ? "title " + single_quoted("period " + std::to_string(branch.period) +
                                                           (stable ? ", stable" : ", unstable"))
                                       : "notitle";
       b.plot("data " + index(block) + " using 1:2 with lines " + (stable ? "dashtype 1 linewidth 2" : "dashtype 2 linewidth 1.2") +
@@ -133,7 +133,7 @@ Figure bifurcation_figure(const std::string& name, const SweepSummary& s, int co
     if (xy.first.empty()) continue;
     const int block = b.add_block(kind + " points: slope " + quantity, {xy.first, xy.second});
     b.plot("data " + index(block) + " using 1:2 with points pointtype 6 pointsize 1.6 linewidth 1.5 linecolor rgb '#000000' title " +
-           quoted(kind));
+           single_quoted(kind));
     drawn = true;
   }
   if (s.fell_at) {
@@ -141,7 +141,7 @@ Figure bifurcation_figure(const std::string& name, const SweepSummary& s, int co
               ", graph 1 nohead dashtype 3 linecolor rgb '#b2182b'");
     char slope[32];
     std::snprintf(slope, sizeof slope, "%.6g", *s.fell_at);
-    b.command("set label 1 " + quoted(std::string("free walk falls at ") + slope) + " at " + number(*s.fell_at) +
+    b.command("set label 1 " + single_quoted(std::string("free walk falls at ") + slope) + " at " + number(*s.fell_at) +
               ", graph 0.04 right offset -0.5,0 textcolor rgb '#b2182b'");
   }
   if (!drawn) throw std::invalid_argument("bifurcation figure '" + name + "': no branch and no brute-force point");
@@ -178,7 +178,7 @@ Figure multiplier_figure(const std::string& name, const SweepSummary& s, const F
                                     {x, y});
       const bool first = r == 0 && titled.insert(branch.period).second;
       b.plot("data " + index(block) + " using 1:2 with lines linewidth " + (r == 0 ? "2" : "1") + " linecolor rgb '" +
-             colour(branch.period) + "' " + (first ? "title " + quoted("period " + std::to_string(branch.period)) : "notitle"));
+             colour(branch.period) + "' " + (first ? "title " + single_quoted("period " + std::to_string(branch.period)) : "notitle"));
     }
   }
   if (!(lo <= hi)) throw std::invalid_argument("multiplier figure '" + name + "': no branch point");

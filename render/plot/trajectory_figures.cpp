@@ -32,7 +32,7 @@ Figure hip_height_figure(const std::string& name, const HipHeightData& data,
   b.command("set offsets 0, 0, graph 0.05, graph 0.05");
   const int samples = b.add_block("t " + body + "_height", {data.time, data.height});
   b.plot("data " + index(samples) +
-         " using 1:2 with lines linewidth 1.5 linecolor rgb '#3182bd' title " + quoted(body));
+         " using 1:2 with lines linewidth 1.5 linecolor rgb '#3182bd' title " + single_quoted(body));
   if (!data.strike_time.empty()) {
     const int strikes = b.add_block("heel strikes: t " + body + "_height", {data.strike_time, data.strike_height});
     b.plot("data " + index(strikes) + " using 1:2 with points pointtype 9 pointsize 1.2 "
@@ -72,7 +72,7 @@ Figure phase_portrait_figure(const std::string& name, const PhasePortraitData& d
     if (!early_a.empty()) {
       const int block = b.add_block(curve.label + " transient: angle rate", {early_a, early_r});
       b.plot("data " + index(block) + " using 1:2 with lines linewidth 1 linecolor rgb '" +
-             kPale[colour] + "' title " + quoted(curve.label + ", transient"));
+             kPale[colour] + "' title " + single_quoted(curve.label + ", transient"));
     }
     if (!late_a.empty()) {
       const int block = b.add_block(curve.label + (data.cycle_start_time ? " limit cycle" : "") +
@@ -80,7 +80,7 @@ Figure phase_portrait_figure(const std::string& name, const PhasePortraitData& d
                                     {late_a, late_r});
       b.plot("data " + index(block) + " using 1:2 with lines linewidth 2 linecolor rgb '" +
              kColours[colour] + "' title " +
-             quoted(data.cycle_start_time && !early_a.empty() ? curve.label + ", after the transient"
+             single_quoted(data.cycle_start_time && !early_a.empty() ? curve.label + ", after the transient"
                                                               : curve.label));
     }
   }

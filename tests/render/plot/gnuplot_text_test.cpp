@@ -10,19 +10,19 @@ namespace pdw::plot {
 namespace {
 
 TEST(Quoted, DoublesSingleQuotesAndKeepsEverythingElseLiteral) {
-  EXPECT_EQ(quoted(""), "''");
-  EXPECT_EQ(quoted("plain"), "'plain'");
-  EXPECT_EQ(quoted("it's"), "'it''s'");
-  EXPECT_EQ(quoted("''"), "''''''");
+  EXPECT_EQ(single_quoted(""), "''");
+  EXPECT_EQ(single_quoted("plain"), "'plain'");
+  EXPECT_EQ(single_quoted("it's"), "'it''s'");
+  EXPECT_EQ(single_quoted("''"), "''''''");
   // Backslash, @macro, `command`, enhanced-text markup and double quotes are all literal inside '...'.
-  EXPECT_EQ(quoted(R"(a\b @x `ls` ^_&{}~ "q")"), R"('a\b @x `ls` ^_&{}~ "q"')");
+  EXPECT_EQ(single_quoted(R"(a\b @x `ls` ^_&{}~ "q")"), R"('a\b @x `ls` ^_&{}~ "q"')");
 }
 
 TEST(Quoted, ControlCharactersBecomeSpacesSoACommandStaysOneLine) {
-  EXPECT_EQ(quoted("two\nlines\tand\r"), "'two lines and '");
+  EXPECT_EQ(single_quoted("two\nlines\tand\r"), "'two lines and '");
 }
 
-TEST(Quoted, Utf8PassesThrough) { EXPECT_EQ(quoted("θ'"), "'θ'''"); }
+TEST(Quoted, Utf8PassesThrough) { EXPECT_EQ(single_quoted("θ'"), "'θ'''"); }
 
 TEST(Number, RoundTripsAndWritesNonFiniteAsNaN) {
   for (double v : {0.0, -0.0, 0.1, 1.0 / 3.0, 6.02214076e23, -1e-300, 0.5500000000000001}) {
