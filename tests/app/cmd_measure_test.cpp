@@ -6,15 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app_test_support.hpp"
+#include "shared/walker_folder.hpp"
 
 namespace {
-
-const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 
 TEST(CmdMeasure, TheRimlessWheelsMeasuresArePrintedAndWritten) {
   const auto dir = pdw_test::scratch("pdw_cmd_measure_test");
   std::filesystem::remove_all(dir);
-  const auto r = pdw_test::pdw("measure " + walkers + "rimless-wheel.json --walks 20 --box-samples 20 --out " + dir.string(), 300);
+  const auto r = pdw_test::pdw("measure " + pdw_test::shipped_walkers_dir + "rimless-wheel.json --walks 20 --box-samples 20 --out " + dir.string(), 300);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("gait sensitivity norm: h 0.0001: GSN 19.6"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the slope-step equivalent"), std::string::npos) << r.output;
@@ -28,10 +27,10 @@ TEST(CmdMeasure, TheRimlessWheelsMeasuresArePrintedAndWritten) {
 }
 
 TEST(CmdMeasure, NoGaitExitsOneAndABadFlagTwo) {
-  const auto fell = pdw_test::pdw("measure " + walkers + "evolved-rest-slope0.14.json", 300);
+  const auto fell = pdw_test::pdw("measure " + pdw_test::shipped_walkers_dir + "evolved-rest-slope0.14.json", 300);
   EXPECT_EQ(fell.code, 1) << fell.output;
   EXPECT_NE(fell.output.find("no gait to measure"), std::string::npos) << fell.output;
-  const auto bad = pdw_test::pdw("measure " + walkers + "rimless-wheel.json --sigma 0", 60);
+  const auto bad = pdw_test::pdw("measure " + pdw_test::shipped_walkers_dir + "rimless-wheel.json --sigma 0", 60);
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--sigma = 0"), std::string::npos) << bad.output;
 }

@@ -8,13 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app_test_support.hpp"
+#include "shared/walker_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using pdw_test::CommandRun;
-
-const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 
 void expect_message(const std::string& args, const std::string& message, int code = 2) {
   const CommandRun r = pdw_test::pdw(args, 60);
@@ -27,10 +26,10 @@ bool has_render() { return pdw_test::pdw("render --help").code == 0; }
 TEST(FieldFlags, FlagsNamedOtherwiseThanTheirFields) {
   const pdw_test::TestFolder out;
   if (has_render()) {
-    expect_message("render " + walkers + "slope0.05-push.json",
+    expect_message("render " + pdw_test::shipped_walkers_dir + "slope0.05-push.json",
                    "pdw: nothing to write: give --out FILE.mp4, --frames DIR and/or --filmstrip FILE.png");
     std::ofstream(out / "file") << "not a folder";
-    expect_message("render " + walkers + "slope0.05-push.json --frames " + (out / "file" / "frames").string(),
+    expect_message("render " + pdw_test::shipped_walkers_dir + "slope0.05-push.json --frames " + (out / "file" / "frames").string(),
                    "pdw: --frames: folder " + (out / "file" / "frames").string() + " does not exist");
   }
   expect_message("plot " + out.path().string() + " --format gif", "pdw: --format: 'gif' is not a figure format (expected png, svg or png,svg)");
@@ -40,7 +39,7 @@ TEST(FieldFlags, FlagsNamedOtherwiseThanTheirFields) {
 TEST(FieldFlags, FieldsOfTheLibrariesBelowTheCommands) {
   const pdw_test::TestFolder dir;
   // A walker file's gene out of range: the walker reader's message names the flag that allows it.
-  nlohmann::json w = nlohmann::json::parse(std::ifstream(walkers + "slope0.05-push.json"));
+  nlohmann::json w = nlohmann::json::parse(std::ifstream(pdw_test::shipped_walkers_dir + "slope0.05-push.json"));
   w["genes"]["sphere_radius"] = 5.0;
   std::ofstream(dir / "wide.json") << w.dump();
   expect_message("simulate " + (dir / "wide.json").string() + " --steps 1", "(pass --allow-out-of-range to explore outside the paper's ranges)");
@@ -49,7 +48,7 @@ TEST(FieldFlags, FieldsOfTheLibrariesBelowTheCommands) {
   expect_message("analyse --trajectory " + (dir / "walk.csv").string() + " --event x", "pdw: error: --event 'x': too few words");
   expect_message("analyse --data " + (dir / "walk.csv").string(), "a constant coordinate carries no dynamics (leave it out, e.g. with --columns)");
   expect_message("analyse --data " + (dir / "walk.csv").string() + " --event 'x switches'", "pdw: pdw analyse: --event needs --trajectory FILE");
-  expect_message("simulate " + walkers + "slope0.05-push.json --steps 0 --seconds 0", "pdw simulate: give --steps or --seconds a positive value");
+  expect_message("simulate " + pdw_test::shipped_walkers_dir + "slope0.05-push.json --steps 0 --seconds 0", "pdw simulate: give --steps or --seconds a positive value");
 }
 
 }  // namespace

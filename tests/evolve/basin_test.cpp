@@ -7,16 +7,13 @@
 
 #include "evolve/basin.hpp"
 #include "io/walker_file.hpp"
+#include "shared/shipped_walker.hpp"
 
 namespace pdw::evolve {
 namespace {
 
-Walker shipped(const std::string& name) {
-  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json", true).walker;
-}
-
 TEST(Basin, TheWalkersOwnStartConvergesAndTheGridIsThetaMajor) {
-  const Walker w = shipped("slope0.05-push");  // theta 0.5967, push 0.3106
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json", true);  // theta 0.5967, push 0.3106
   BasinSettings s;
   s.thetas = {0.3, w.genes.theta};
   s.pushes = {0.0, w.options.initial_push};
@@ -48,14 +45,14 @@ TEST(Basin, NoOrbitOrAnEmptyGridIsAnError) {
   BasinSettings s;
   s.thetas = {0.3};
   s.pushes = {0.0};
-  EXPECT_THROW(measure_basin(shipped("counterexamples/paper-table1"), s), std::runtime_error);  // falls after 2 steps
+  EXPECT_THROW(measure_basin(pdw_test::load_shipped_walker("counterexamples/paper-table1.json", true), s), std::runtime_error);  // falls after 2 steps
   s.pushes.clear();
-  EXPECT_THROW(measure_basin(shipped("slope0.05-push"), s), std::invalid_argument);
+  EXPECT_THROW(measure_basin(pdw_test::load_shipped_walker("slope0.05-push.json", true), s), std::invalid_argument);
   // More starts than max_basin_starts: refused before the orbit is looked for (issue 26, probe 6).
   s.thetas.assign(1001, 0.3);
   s.pushes.assign(1000, 0.0);
   try {
-    measure_basin(shipped("slope0.05-push"), s);
+    measure_basin(pdw_test::load_shipped_walker("slope0.05-push.json", true), s);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "basin: theta x push: 1001 x 1000 values give 1.001e+06 starts, more than the limit of "

@@ -12,13 +12,10 @@
 #include "evolve/certify.hpp"
 #include "evolve/walker_analysis.hpp"
 #include "io/walker_file.hpp"
+#include "shared/shipped_walker.hpp"
 
 namespace pdw::evolve {
 namespace {
-
-Walker shipped(const std::string& name) {
-  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json").walker;
-}
 
 const CertificateCheck& check(const Certificate& c, const std::string& name) {
   for (const auto& k : c.checks)
@@ -27,7 +24,7 @@ const CertificateCheck& check(const Certificate& c, const std::string& name) {
 }
 
 TEST(Certify, APeriodOneWalkerWhoseModelsAgreeIsCertified) {
-  const Certificate c = certify_walker(shipped("slope0.05-push"));
+  const Certificate c = certify_walker(pdw_test::load_shipped_walker("slope0.05-push.json"));
   EXPECT_TRUE(c.certified) << c.verdict_line();
   EXPECT_EQ(c.first_failure(), nullptr);
   ASSERT_EQ(c.checks.size(), 8u);
@@ -66,7 +63,7 @@ TEST(Certify, AWalkThatDoesNotSettleIsNotCertifiedAndSaysWhy) {
   // still ~1e-3 off its orbit, so it has no period within the tolerance and no orbit is sought.
   CertifySettings s;
   s.steps = 40;
-  const Certificate c = certify_walker(shipped("slope0.1-rest"), s);
+  const Certificate c = certify_walker(pdw_test::load_shipped_walker("slope0.1-rest.json"), s);
   EXPECT_FALSE(c.certified);
   ASSERT_NE(c.first_failure(), nullptr);
   EXPECT_EQ(c.first_failure()->name, "periodic");
@@ -83,7 +80,7 @@ TEST(Certify, MultipliersThatMoveWithTheDifferenceStepAreNotStable) {
   // default (docs/analysis.md): the nominal analysis handed in has unreliable multipliers.
   CertifySettings s;
   s.steps = 40;  // its transient is 17 steps
-  const Walker w = shipped("slope0.1-push");
+  const Walker w = pdw_test::load_shipped_walker("slope0.1-push.json");
   analysis::AnalysisSettings coarse = walker_analysis_settings();
   coarse.finite_difference_step = 0.01;
   const analysis::GaitAnalysis nominal = analyse_walker(w, s.sim, s.steps, coarse);
@@ -104,7 +101,7 @@ TEST(Certify, SettingsOutOfRangeAreRefusedByName) {
   EXPECT_THROW(
       {
         try {
-          certify_walker(shipped("slope0.05-push"), s);
+          certify_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s);
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("multiplier_tolerance = 0"), std::string::npos) << e.what();
           throw;
@@ -113,10 +110,10 @@ TEST(Certify, SettingsOutOfRangeAreRefusedByName) {
       std::invalid_argument);
   s = {};
   s.dt_factor = 1;
-  EXPECT_THROW(certify_walker(shipped("slope0.05-push"), s), std::invalid_argument);
+  EXPECT_THROW(certify_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s), std::invalid_argument);
   s = {};
   s.steps = 0;
-  EXPECT_THROW(certify_walker(shipped("slope0.05-push"), s), std::invalid_argument);
+  EXPECT_THROW(certify_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s), std::invalid_argument);
 }
 
 }  // namespace

@@ -12,13 +12,10 @@
 #include "io/walker_file.hpp"
 #include "kneed/from_genes.hpp"
 #include "sim/dt_range.hpp"
+#include "shared/shipped_walker.hpp"
 
 namespace pdw::evolve {
 namespace {
-
-Walker shipped(const std::string& name) {
-  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name).walker;
-}
 
 TEST(Crosscheck, OrderOfConvergenceIsTheSlopeOfTheDifferencesInDt) {
   EXPECT_NEAR(convergence_order(0.001, 3e-4, 0.0005, 1.5e-4), 1.0, 1e-12);
@@ -70,7 +67,7 @@ TEST(Crosscheck, BadSettingsAreRefusedNamingThem) {
   s = default_crosscheck_settings();
   s.sim.coulomb_friction = -1;
   expect_refused(s, "coulomb_friction = -1");
-  EXPECT_THROW(crosscheck_walker(shipped("slope0.05-push.json"), s), std::invalid_argument);
+  EXPECT_THROW(crosscheck_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s), std::invalid_argument);
 }
 
 // Measured (docs/crosscheck.md): at dt 0.001 one stride differs by 2.0e-4 in period and 8.6e-4 in
@@ -80,7 +77,7 @@ TEST(Crosscheck, AShippedWalkerAgreesWithTheExactModelAtFirstOrderInDt) {
   CrosscheckSettings s = default_crosscheck_settings();
   s.dts = {0.001, 0.0005};
   s.sim.coulomb_friction = 1000;  // docs/model.md, "Why Coulomb friction"
-  const WalkerCrosscheck r = crosscheck_walker(shipped("slope0.05-push.json"), s);
+  const WalkerCrosscheck r = crosscheck_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s);
   ASSERT_TRUE(r.exact_cycle.found) << r.exact_cycle.failure;
   EXPECT_EQ(r.exact_cycle.period, 1);
   ASSERT_EQ(r.ode.size(), 2u);
@@ -103,7 +100,7 @@ TEST(Crosscheck, WithUnboundedFrictionTheStatesDoNotConverge) {
   CrosscheckSettings s = default_crosscheck_settings();
   s.dts = {0.001, 0.0005};
   s.sim.coulomb_friction = 0;
-  const WalkerCrosscheck r = crosscheck_walker(shipped("slope0.05-push.json"), s);
+  const WalkerCrosscheck r = crosscheck_walker(pdw_test::load_shipped_walker("slope0.05-push.json"), s);
   ASSERT_TRUE(r.ode[0].cycle.found) << r.ode[0].cycle.failure;
   EXPECT_GT(r.ode[1].cycle_difference.section, 1e-2);
   EXPECT_LT(r.orders.cycle_section[0], 0.3);
@@ -116,7 +113,7 @@ TEST(Crosscheck, WithUnboundedFrictionTheStatesDoNotConverge) {
 // point ended 3.0e-2 away at every dt (measured).  Solved again without that contact
 // (sim/walker_sim.cpp) the stride differs by 4.1e-4 at dt 0.001 and 2.0e-4 at 0.0005 (measured).
 TEST(Crosscheck, TheTrailingFootThatAHeelStrikeLiftsCarriesNoFriction) {
-  const Walker w = shipped("evolved-curriculum-slope0.21.json");
+  const Walker w = pdw_test::load_shipped_walker("evolved-curriculum-slope0.21.json");
   const KneedWalker k{kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
   const Eigen::VectorXd x = kneed_gait_series(k, 80).sections.back();  // the exact orbit (max |λ| 0.58)
   const analysis::StrideOutcome exact = kneed_section_map(k)(x);

@@ -18,6 +18,7 @@
 #include "evolve/walker_metrics.hpp"
 #include "io/run_folder.hpp"
 #include "memory_store.hpp"
+#include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw::evolve {
@@ -25,13 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ga::testing::fingerprint;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 RunOptions resuming() {
   RunOptions o;
@@ -135,10 +129,10 @@ TEST(EvolutionRun, AResumedFolderHoldsTheFilesOfTheUninterruptedRun) {
   config.ga.generations = 3;
   run_evolution(config, resumed, resuming());
   for (const char* f : {"evolution.csv", "best.json", "population.json", "checkpoint.json", "config.json"})
-    EXPECT_EQ(read(base / "straight" / f), read(base / "resumed" / f)) << f;
+    EXPECT_EQ(pdw_test::file_text(base / "straight" / f), pdw_test::file_text(base / "resumed" / f)) << f;
   // timing.csv: one header, then generations 0..3 once each, the resumed run appending to its file.
   for (const char* run : {"straight", "resumed"}) {
-    std::istringstream timing(read(base / run / "timing.csv"));
+    std::istringstream timing(pdw_test::file_text(base / run / "timing.csv"));
     std::string line;
     std::getline(timing, line);
     EXPECT_EQ(line, "generation,wall_seconds") << run;
@@ -270,7 +264,7 @@ TEST(EvolutionRun, TheConfigJsonARunWritesReproducesItBitForBit) {
   run_evolution(io::load_experiment_config(base / "first" / "config.json"), again);
   for (const char* f : {"config.json", "curriculum.csv", "best.json", "slope-0.05/evolution.csv", "slope-0.05/best.json",
                         "slope-0.05/population.json", "slope-0.05/checkpoint.json"})
-    EXPECT_EQ(read(base / "first" / f), read(base / "again" / f)) << f;
+    EXPECT_EQ(pdw_test::file_text(base / "first" / f), pdw_test::file_text(base / "again" / f)) << f;
 }
 
 TEST(EvolutionRun, SeveralStartWalkersTakeTurnsInGenerationZero) {

@@ -17,6 +17,7 @@
 #include "io/ga_checkpoint.hpp"
 #include "io/run_folder.hpp"
 #include "memory_store.hpp"
+#include "shared/file_text.hpp"
 #include "shared/test_folder.hpp"
 
 namespace pdw::evolve {
@@ -122,13 +123,6 @@ TEST(FaultInjection, AnExceptionOnAWorkerThreadIsAFailedEvaluation) {
   expect_failed_evaluations_only(Fault::exception, ga::exception_outcome_name);
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A checkpoint cut at any byte either is refused with a message naming it, or is the whole JSON
 // document (only the trailing newline cut), which resumes as the uninterrupted run.
 TEST(FaultInjection, ACheckpointTruncatedAtEveryByteIsRefusedByName) {
@@ -138,7 +132,7 @@ TEST(FaultInjection, ACheckpointTruncatedAtEveryByteIsRefusedByName) {
   io::RunFolder folder(dir.path());
   run_evolution(config, folder);
   const fs::path checkpoint = dir / "checkpoint.json";
-  const std::string whole = read(checkpoint);
+  const std::string whole = pdw_test::file_text(checkpoint);
   ASSERT_GT(whole.size(), 100u);
   const fs::path cut = dir / "cut.json";
   std::size_t accepted = 0;
@@ -156,7 +150,7 @@ TEST(FaultInjection, ACheckpointTruncatedAtEveryByteIsRefusedByName) {
   EXPECT_LE(accepted, 1u);
 
   // Through --resume: the run stops with that message and leaves the folder's files as they were.
-  const std::string evolution = read(dir / "evolution.csv");
+  const std::string evolution = pdw_test::file_text(dir / "evolution.csv");
   for (std::size_t n : {std::size_t{0}, std::size_t{1}, whole.size() / 2, whole.size() - 2}) {
     std::ofstream(checkpoint, std::ios::binary | std::ios::trunc) << whole.substr(0, n);
     RunOptions resume;
@@ -168,7 +162,7 @@ TEST(FaultInjection, ACheckpointTruncatedAtEveryByteIsRefusedByName) {
     } catch (const std::runtime_error& e) {
       EXPECT_EQ(std::string(e.what()).rfind("GA checkpoint '" + checkpoint.string() + "': ", 0), 0u) << e.what();
     }
-    EXPECT_EQ(read(dir / "evolution.csv"), evolution) << n;
+    EXPECT_EQ(pdw_test::file_text(dir / "evolution.csv"), evolution) << n;
   }
 }
 

@@ -19,13 +19,10 @@
 #include "evolve/walker_problem.hpp"
 #include "io/walker_file.hpp"
 #include "kneed/from_genes.hpp"
+#include "shared/shipped_walker.hpp"
 
 namespace pdw::evolve {
 namespace {
-
-Walker shipped(const std::string& name) {
-  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name + ".json", true).walker;
-}
 
 // The GA evaluations' step, with the feet's friction as the score's test needs it.
 SimSettings evaluation_sim(double coulomb_friction) {
@@ -37,7 +34,7 @@ SimSettings evaluation_sim(double coulomb_friction) {
 
 TEST(StabilityFitness, APeriodOneWalkerScoresItsOrbitAndItsStableMargin) {
   const StabilitySettings settings;
-  const StabilityScore s = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  const StabilityScore s = stability_score(pdw_test::load_shipped_walker("slope0.05-push.json", true), evaluation_sim(1000), settings);
   EXPECT_EQ(s.ode_steps, settings.ode_steps) << s.failure;
   EXPECT_EQ(s.ode_outcome, Outcome::walking);
   EXPECT_EQ(s.steps, settings.walk_steps) << s.failure;
@@ -60,7 +57,7 @@ TEST(StabilityFitness, APeriodOneWalkerScoresItsOrbitAndItsStableMargin) {
 TEST(StabilityFitness, APeriodTwoWalkerScoresItsPeriodTwoOrbit) {
   StabilitySettings settings;
   settings.margin_steps = 0;  // the orbit is the point here
-  const StabilityScore s = stability_score(shipped("evolved-rest-pushfamily-slope0.1"), evaluation_sim(1000), settings);
+  const StabilityScore s = stability_score(pdw_test::load_shipped_walker("evolved-rest-pushfamily-slope0.1.json", true), evaluation_sim(1000), settings);
   EXPECT_EQ(s.period, 2) << s.failure;
   EXPECT_NEAR(s.exact_max_multiplier, 0.215, 2e-3);
   EXPECT_NEAR(s.ode_max_multiplier, 0.215, 0.05);  // at dt 0.005
@@ -71,7 +68,7 @@ TEST(StabilityFitness, APeriodTwoWalkerScoresItsPeriodTwoOrbit) {
 // start Newton finds a period-1 orbit of the exact model (unstable, max |λ| 3.4).  A walker that
 // falls from its start has no gait to score, stable or not: it scores its ODE steps.
 TEST(StabilityFitness, AWalkerThatFallsInOdeFromItsStartScoresItsStepsOnly) {
-  Walker w = shipped("counterexamples/evolved-rest-slope0.15");
+  Walker w = pdw_test::load_shipped_walker("counterexamples/evolved-rest-slope0.15.json", true);
   w.slope = 0.21;
   const StabilitySettings settings;
   const StabilityScore s = stability_score(w, evaluation_sim(1000), settings);
@@ -98,7 +95,7 @@ TEST(StabilityFitness, AWalkerThatFallsInOdeFromItsStartScoresItsStepsOnly) {
 // Newton finds one, is not the exact model's.  With Coulomb friction both models walk the same
 // period-1 gait (max |λ| 0.687 ODE, 0.688 exact at dt 0.001) and it counts.
 TEST(StabilityFitness, AnOrbitCountsOnlyWhenBothModelsWalkIt) {
-  const Walker w = shipped("evolved-curriculum-slope0.1974");
+  const Walker w = pdw_test::load_shipped_walker("evolved-curriculum-slope0.1974.json", true);
   StabilitySettings settings;
   settings.ode_steps = 60;  // enough to settle (max |λ| 0.69), and the test stays short
   const StabilityScore other = stability_score(w, evaluation_sim(0), settings);
@@ -126,7 +123,7 @@ TEST(StabilityFitness, AWalkThatHasNotSettledOnItsOrbitEarnsNoOrbit) {
   StabilitySettings settings;
   settings.margin_steps = 0;  // the settle rung is the point here
   settings.ode_steps = settings.walk_steps = 8;
-  const StabilityScore early = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  const StabilityScore early = stability_score(pdw_test::load_shipped_walker("slope0.05-push.json", true), evaluation_sim(1000), settings);
   EXPECT_EQ(early.steps, 8) << early.failure;
   EXPECT_NEAR(early.exact_max_multiplier, 0.4224, 1e-3);  // the orbit is found...
   EXPECT_GT(early.end_distance, settings.settle_tolerance);  // ...but a walk is not on it yet
@@ -135,7 +132,7 @@ TEST(StabilityFitness, AWalkThatHasNotSettledOnItsOrbitEarnsNoOrbit) {
   EXPECT_DOUBLE_EQ(early.fitness, 2.0);
   EXPECT_EQ(early.failure.rfind("the walks do not settle on their period-1 orbits", 0), 0u) << early.failure;
   settings.ode_steps = settings.walk_steps = 20;
-  const StabilityScore settled = stability_score(shipped("slope0.05-push"), evaluation_sim(1000), settings);
+  const StabilityScore settled = stability_score(pdw_test::load_shipped_walker("slope0.05-push.json", true), evaluation_sim(1000), settings);
   EXPECT_LT(settled.end_distance, settings.settle_tolerance) << settled.failure;
   EXPECT_EQ(settled.period, 1);
   EXPECT_DOUBLE_EQ(settled.fitness, 3.0 + 2.0 * (1.0 - settled.max_multiplier));
@@ -147,7 +144,7 @@ TEST(StabilityFitness, AWalkThatHasNotSettledOnItsOrbitEarnsNoOrbit) {
 // (pdw analyse: period 4 in ODE at dt 0.005 and in the exact model, max |λ| 0.074).  The score
 // counts it; with the ladder's old periods (max_period 2) it has no orbit of the walk's period.
 TEST(StabilityFitness, APeriodFourGaitScoresItsPeriodFourOrbit) {
-  Walker w = shipped("evolved-stability-rest-slope0.12");
+  Walker w = pdw_test::load_shipped_walker("evolved-stability-rest-slope0.12.json", true);
   w.slope = 0.1235;
   w.genes.theta = 0.29;
   w.options.initial_push = 0.12;
@@ -166,7 +163,7 @@ TEST(StabilityFitness, APeriodFourGaitScoresItsPeriodFourOrbit) {
 }
 
 TEST(StabilityFitness, TheWalkerProblemInStabilityModeScoresGenomesSo) {
-  const Walker w = shipped("slope0.05-push");
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json", true);
   WalkerProblemSettings ps;
   ps.slope = w.slope;
   ps.gravity = w.gravity;

@@ -15,13 +15,10 @@
 #include "analysis/verdict.hpp"
 #include "io/gait_files.hpp"
 #include "io/walker_file.hpp"
+#include "shared/shipped_walker.hpp"
 
 namespace pdw::evolve {
 namespace {
-
-Walker shipped(const std::string& name) {
-  return io::load_walker_file(std::string(PDW_SOURCE_ROOT) + "/assets/walkers/" + name).walker;
-}
 
 analysis::AnalysisSettings ode_settings() {
   analysis::AnalysisSettings s;  // the defaults `pdw analyse WALKER.json` uses
@@ -32,7 +29,7 @@ analysis::AnalysisSettings ode_settings() {
 }
 
 TEST(WalkerStrideMap, AStrideRestartedFromAWalksSectionIsTheWalksNextStep) {
-  const Walker w = shipped("slope0.05-push.json");
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json");
   const analysis::GaitSeries series = walker_gait_series(w, SimSettings{}, 30);
   ASSERT_EQ(series.steps(), 30);
   const auto map = walker_stride_map(w, SimSettings{});
@@ -50,7 +47,7 @@ TEST(WalkerStrideMap, AStrideRestartedFromAWalksSectionIsTheWalksNextStep) {
 TEST(WalkerStrideMap, AHeelStrikeThatReleasesTheStanceKneeNeedsTheFullState) {
   // This walker's early heel strikes leave the stance knee opening: the section (stance knee
   // restarted straight and still) is then not the walk's state; the full state is.
-  const Walker w = shipped("evolved-rest-pushfamily-slope0.1.json");
+  const Walker w = pdw_test::load_shipped_walker("evolved-rest-pushfamily-slope0.1.json");
   const analysis::GaitSeries full = walker_gait_series(w, SimSettings{}, 16, WalkerCoordinates::full_state);
   ASSERT_EQ(full.steps(), 16);
   ASSERT_TRUE(heel_strikes_release_stance_knee(full, 4));
@@ -66,14 +63,14 @@ TEST(WalkerStrideMap, AHeelStrikeThatReleasesTheStanceKneeNeedsTheFullState) {
   const analysis::StrideOutcome reset = walker_stride_map(w, SimSettings{})(section.sections[n]);
   ASSERT_TRUE(reset.ok) << reset.failure;
   EXPECT_GT((reset.next - section.sections[n + 1]).lpNorm<Eigen::Infinity>(), 1e-6);
-  EXPECT_FALSE(heel_strikes_release_stance_knee(walker_gait_series(shipped("slope0.05-push.json"), SimSettings{}, 12,
+  EXPECT_FALSE(heel_strikes_release_stance_knee(walker_gait_series(pdw_test::load_shipped_walker("slope0.05-push.json"), SimSettings{}, 12,
                                                                    WalkerCoordinates::full_state), 4));
 }
 
 TEST(WalkerStrideMap, TheStrideMapIsSmoothOverTheStepsFiniteDifferencesUse) {
   // Before impacts had their own steps and contacts persisted, the quotient at h = 1e-7 read 3473
   // in the first direction (a 3.5e-4 jump) against a slope of ~2, and the map blew up at 1e-2.
-  const Walker w = shipped("slope0.05-push.json");
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json");
   const analysis::GaitSeries series = walker_gait_series(w, SimSettings{}, 20);
   const auto map = walker_stride_map(w, SimSettings{});
   const auto r = analysis::probe_roughness(map, series.sections.back(), 1, {1e-7, 1e-6, 1e-5, 1e-4, 1e-3});
@@ -85,7 +82,7 @@ TEST(WalkerStrideMap, TheStrideMapIsSmoothOverTheStepsFiniteDifferencesUse) {
 }
 
 TEST(WalkerStrideMap, MultipliersAgreeAcrossTimeStepsAndDifferenceSteps) {
-  const Walker w = shipped("slope0.05-push.json");
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json");
   std::vector<double> moduli;
   for (double dt : {0.001, 0.0005}) {
     SimSettings sim;
@@ -108,7 +105,7 @@ TEST(WalkerStrideMap, MultipliersAgreeAcrossTimeStepsAndDifferenceSteps) {
 }
 
 TEST(WalkerStrideMap, ShippedWalkerIsPeriodicAndStable) {
-  const Walker w = shipped("slope0.05-push.json");
+  const Walker w = pdw_test::load_shipped_walker("slope0.05-push.json");
   const analysis::GaitSeries series = walker_gait_series(w, SimSettings{}, 50);
   const auto map = walker_stride_map(w, SimSettings{});
   const analysis::GaitAnalysis report = analysis::analyse_gait(series, &map, ode_settings());
@@ -128,7 +125,7 @@ TEST(WalkerStrideMap, TheTable1WalkerFallsAndIsNotPeriodic) {
 
 // A walker that stands still on a level floor stalls; `pdw analyse` used to say it fell.
 TEST(WalkerStrideMap, AWalkerThatStandsStillStallsAndIsNotSaidToFall) {
-  Walker w = shipped("slope0.1-rest.json");
+  Walker w = pdw_test::load_shipped_walker("slope0.1-rest.json");
   w.slope = 0.0;
   const analysis::GaitSeries series = walker_gait_series(w, SimSettings{}, 5);
   ASSERT_TRUE(series.fell);

@@ -10,12 +10,11 @@
 
 #include "io/walker_file.hpp"
 #include "models/simplest/simplest_model.hpp"
+#include "shared/walker_folder.hpp"
 
 namespace {
 
 using namespace pdw::models;
-
-const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 
 std::string text_of(const std::string& path) {
   std::ifstream in(path);
@@ -26,7 +25,7 @@ std::string text_of(const std::string& path) {
 
 TEST(Registry, EveryShippedWalkerOpensAsTheModelItsContentImplies) {
   int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(walkers)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(pdw_test::shipped_walkers_dir)) {
     if (entry.path().extension() != ".json") continue;  // the counterexamples' folder and README
     const std::string path = entry.path().string();
     const nlohmann::json doc = nlohmann::json::parse(text_of(path));
@@ -43,19 +42,19 @@ TEST(Registry, EveryShippedWalkerOpensAsTheModelItsContentImplies) {
 }
 
 TEST(Registry, AGeneWalkerHasTwoModelsAndModelPicksOne) {
-  const std::string file = walkers + "slope0.05-push.json";
+  const std::string file = pdw_test::shipped_walkers_dir + "slope0.05-push.json";
   EXPECT_EQ(open_walker_file(file)->name(), "ode_walker");
   EXPECT_EQ(open_walker_file(file, {.model = "kneed"})->name(), "mechanism");
   EXPECT_EQ(open_walker_file(file, {.gene_walker = "kneed"})->name(), "mechanism");
   EXPECT_EQ(open_walker_file(file, {.model = "ode", .gene_walker = "kneed"})->name(), "ode_walker");
   EXPECT_TRUE(open_walker_file(file)->genes());
   EXPECT_FALSE(open_walker_file(file)->start()) << "a gene walker starts from rest, off its section";
-  EXPECT_TRUE(open_walker_file(walkers + "compass-gait.json")->start());
-  EXPECT_FALSE(open_walker_file(walkers + "compass-gait.json")->genes());
+  EXPECT_TRUE(open_walker_file(pdw_test::shipped_walkers_dir + "compass-gait.json")->start());
+  EXPECT_FALSE(open_walker_file(pdw_test::shipped_walkers_dir + "compass-gait.json")->genes());
 }
 
 TEST(Registry, TheModelFieldNamesTheModelAndTheReadersNeverSeeIt) {
-  nlohmann::json doc = nlohmann::json::parse(text_of(walkers + "slope0.05-push.json"));
+  nlohmann::json doc = nlohmann::json::parse(text_of(pdw_test::shipped_walkers_dir + "slope0.05-push.json"));
   const auto plain = parse_walker_model(doc.dump(), "plain.json");
   doc["model"] = "genes";
   const auto named = parse_walker_model(doc.dump(), "named.json");
@@ -76,10 +75,10 @@ void expect_error(const std::string& text, const OpenOptions& o, const std::stri
 }
 
 TEST(Registry, AFileOfOneModelRefusesAnotherAndAFileOfNoneSaysWhatWasExpected) {
-  const std::string compass = text_of(walkers + "compass-gait.json");
+  const std::string compass = text_of(pdw_test::shipped_walkers_dir + "compass-gait.json");
   EXPECT_EQ(parse_walker_model(compass, "c.json", {.model = "kneed"})->name(), "mechanism");  // its own: accepted
   expect_error(compass, {.model = "ode"}, "'w.json': is a mechanism walker, which has one model: model ode");
-  expect_error(text_of(walkers + "rimless-wheel.json"), {.model = "kneed"}, "is a rimless_wheel walker, which has one model");
+  expect_error(text_of(pdw_test::shipped_walkers_dir + "rimless-wheel.json"), {.model = "kneed"}, "is a rimless_wheel walker, which has one model");
   expect_error(R"({"slope": 0.1})", {}, "names no model: expected a 'model' key (one of \"ode_walker\", \"mechanism\", \"simplest\", \"rimless_wheel\")");
   expect_error(R"({"model": 3})", {}, "'model' is 3, expected one of");
   expect_error(R"([1])", {}, "expected a JSON object at the top level");

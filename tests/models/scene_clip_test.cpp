@@ -6,12 +6,11 @@
 #include <cmath>
 
 #include "models/registry.hpp"
+#include "shared/walker_folder.hpp"
 
 namespace {
 
 using namespace pdw::models;
-
-const std::string walkers = std::string(PDW_SOURCE_ROOT) + "/assets/walkers/";
 
 // Whether a rod (a spoke, a shank) ends on the ground at y: the stance foot.  (The compass gait's
 // swing foot passes through the ground at mid-stance, the scuff its file ignores, and both feet
@@ -37,7 +36,7 @@ double stance_foot_y(const Trajectory& t, double time) {
 
 TEST(SceneClip, TheRimlessWheelAndTheCompassGaitStandOnTheGroundInEveryFrame) {
   for (const char* file : {"rimless-wheel.json", "compass-gait.json"}) {
-    const auto m = open_walker_file(walkers + file);
+    const auto m = open_walker_file(pdw_test::shipped_walkers_dir + file);
     const Trajectory t = m->simulate({.max_time = 2.0, .frame_interval = 1.0 / 30});
     const pdw::SceneClip clip = m->scene_clip(t, 30);
     ASSERT_EQ(clip.frames.size(), 61u) << file;
@@ -53,7 +52,7 @@ TEST(SceneClip, TheRimlessWheelAndTheCompassGaitStandOnTheGroundInEveryFrame) {
 }
 
 TEST(SceneClip, TheOdeWalkerDrawsItsOwnBodies) {
-  const auto m = open_walker_file(walkers + "slope0.05-push.json");
+  const auto m = open_walker_file(pdw_test::shipped_walkers_dir + "slope0.05-push.json");
   const pdw::SceneClip clip = m->scene_clip(m->simulate({.max_time = 1.0, .frame_interval = 0.1}), 10);
   ASSERT_EQ(clip.frames.size(), 11u);
   EXPECT_EQ(clip.frames[0].shapes.size(), 6u);  // per leg: thigh box, shank box, foot sphere
@@ -61,7 +60,7 @@ TEST(SceneClip, TheOdeWalkerDrawsItsOwnBodies) {
 }
 
 TEST(SceneClip, ATrajectoryWithoutFramesIsRefused) {
-  const auto m = open_walker_file(walkers + "rimless-wheel.json");
+  const auto m = open_walker_file(pdw_test::shipped_walkers_dir + "rimless-wheel.json");
   EXPECT_THROW(m->scene_clip(m->simulate({.max_steps = 2}), 30), std::invalid_argument);
   EXPECT_THROW(m->scene_clip(m->simulate({.max_steps = 2, .frame_interval = 0.1}), 30), std::invalid_argument);
 }
