@@ -200,7 +200,7 @@ TEST(EvolutionRun, RunFolderConfigNamesTheKeysAddedLaterItsEchoLacks) {
   const auto recent = folder.load_config();
   ASSERT_TRUE(recent);
   EXPECT_TRUE(recent->lacks.empty());
-  auto echo = nlohmann::json::parse(read(base / "config.json"));
+  auto echo = nlohmann::json::parse(pdw_test::file_text(base / "config.json"));
   ASSERT_EQ(echo["stability"].erase("max_period") + echo["stability"].erase("period_rule"), 2u);
   std::ofstream(base / "config.json") << echo.dump(2) << "\n";
   const auto old = folder.load_config();

@@ -207,7 +207,7 @@ TEST(StabilityFitness, TheClosestLagRuleOverTwoLagsIsTheRuleBeforeMaxPeriod) {
   int walks = 0, differ = 0;
   for (const char* name : {"slope0.05-push", "slope0.1-push", "evolved-rest-pushfamily-slope0.1", "evolved-stability-rest-slope0.12",
                            "frontier-push-slope0.23", "frontier-rest-slope0.1431"}) {
-    const Walker w = shipped(name);
+    const Walker w = pdw_test::load_shipped_walker(std::string(name) + ".json", true);
     const KneedWalker k{kneed::mechanism_from_walker(w), {kneed::initial_state(w), false}, {}};
     for (int steps : {1, 2, 5, 20, 100}) {
       const analysis::GaitSeries walk = kneed_gait_series(k, steps);
