@@ -228,8 +228,7 @@ const GenerationStats& next_generation(const Problem& problem, const GaSettings&
       child.evaluation = parents[*same].evaluation;
     } else {
       to_evaluate.push_back(next.size());
-      cost.push_back(std::max(problem.cost_hint(parents[o.parent_a].evaluation),
-                              problem.cost_hint(parents[o.parent_b].evaluation)));
+      cost.push_back(child_cost_hint(problem, parents[o.parent_a].evaluation, parents[o.parent_b].evaluation));
     }
     next.push_back(std::move(child));
   };

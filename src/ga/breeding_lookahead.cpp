@@ -31,6 +31,10 @@ std::optional<std::size_t> unchanged_parent(const GaSettings& s, const std::vect
   return std::nullopt;
 }
 
+double child_cost_hint(const Problem& problem, const Evaluation& parent_a, const Evaluation& parent_b) {
+  return std::max(problem.cost_hint(parent_a), problem.cost_hint(parent_b));
+}
+
 std::size_t pairs_bred(const GaSettings& s) { return (bred_children(s) + 1) / 2; }
 
 std::size_t children_kept(const GaSettings& s, std::size_t pair) {
@@ -82,9 +86,7 @@ std::vector<Guess> BreedingLookahead::guesses(std::size_t piece, std::span<const
   for (std::size_t slot : pair.contestants) fitness[slot] = evaluation_of(slot, results).fitness;
   Rng rng = Rng::from_state(pair.start);
   Offspring o = breed_pair(genomes_, fitness, bounds_, settings_, rng);
-  // As next_generation hints a child: the costlier parent's walk.
-  const double cost = std::max(problem_.cost_hint(evaluation_of(o.parent_a, results)),
-                               problem_.cost_hint(evaluation_of(o.parent_b, results)));
+  const double cost = child_cost_hint(problem_, evaluation_of(o.parent_a, results), evaluation_of(o.parent_b, results));
   std::vector<Guess> out;
   std::vector<double>* children[] = {&o.a, &o.b};
   for (std::size_t c = 0; c < children_kept(settings_, piece); ++c)

@@ -30,6 +30,8 @@ Evaluation scored(const GaSettings& settings, Evaluation e);
 // when the settings reuse unchanged evaluations; none when it needs an evaluation of its own.
 std::optional<std::size_t> unchanged_parent(const GaSettings& settings, const std::vector<double>& child,
                                             const Offspring& pair, std::span<const std::vector<double>> genomes);
+// A child's cost hint, which orders the jobs: the costlier of its parents' walks.
+double child_cost_hint(const Problem& problem, const Evaluation& parent_a, const Evaluation& parent_b);
 // How many of a generation's pairs next_generation breeds, and how many children of pair k it keeps.
 std::size_t pairs_bred(const GaSettings& settings);
 std::size_t children_kept(const GaSettings& settings, std::size_t pair);
