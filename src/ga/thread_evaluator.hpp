@@ -11,14 +11,10 @@
 // most one batch of guesses is kept, and no result depends on whether, when or where a guess ran:
 // evaluate() is pure (problem.hpp).
 
-#include <compare>
 #include <condition_variable>
 #include <cstddef>
-#include <cstdint>
 #include <deque>
 #include <exception>
-#include <map>
-#include <memory>
 #include <mutex>
 #include <span>
 #include <string>
@@ -26,6 +22,7 @@
 #include <vector>
 
 #include "ga/evaluator.hpp"
+#include "ga/guess_book.hpp"
 
 namespace pdw::ga {
 
@@ -42,10 +39,7 @@ class ThreadEvaluator final : public Evaluator {
   void discard_speculation() override;
 
   // Guesses evaluated so far, and how many batch jobs took their evaluation from one.
-  struct SpeculationCounts {
-    std::uint64_t evaluated = 0;
-    std::uint64_t used = 0;
-  };
+  using SpeculationCounts = GuessBook::Counts;
   SpeculationCounts speculation() const;
 
  protected:
@@ -55,33 +49,13 @@ class ThreadEvaluator final : public Evaluator {
                          std::span<Evaluation> out, std::span<const std::size_t> order, const Lookahead& next) override;
 
  private:
-  // A guess is known by its context and its genes' bits.
-  struct Key {
-    std::size_t stage = 0;
-    int parameter = 0;
-    std::vector<std::uint64_t> bits;
-    auto operator<=>(const Key&) const = default;
-  };
-  struct Guessed {
-    Key key;
-    std::vector<double> genes;
-    EvaluationContext context;
-    double cost = 0.0;
-    enum class Status { queued, running, done } status = Status::queued;
-    Evaluation result;
-    std::vector<std::size_t> waiting;  // jobs of the current batch that take its result
-  };
   // The batch run() is working on (set and cleared under the mutex).
   struct Batch {
     std::span<const std::vector<double>* const> genomes;
     EvaluationContext context;
     std::span<Evaluation> out;
     std::deque<std::size_t> queue;  // its own jobs not yet started, in start order
-    std::size_t remaining = 0;      // jobs whose result is not in `out` yet
     std::vector<std::exception_ptr> errors;
-    const Lookahead* next = nullptr;
-    std::vector<std::vector<std::size_t>> pieces_needing;  // per job
-    std::vector<std::size_t> missing;                      // per piece: needs not evaluated yet
   };
 
   void run_batch(std::span<const std::vector<double>* const> genomes, const EvaluationContext& context,
@@ -91,9 +65,7 @@ class ThreadEvaluator final : public Evaluator {
   void evaluate_job(std::unique_lock<std::mutex>& lock);
   void evaluate_guess(std::unique_lock<std::mutex>& lock);
   void job_done(std::size_t job);
-  void guess(std::size_t piece);
-  std::shared_ptr<Guessed> next_guess() const;
-  static Key key_of(const EvaluationContext& context, const std::vector<double>& genes);
+  void notify_progress();
 
   CheckedEvaluation checked_;
   mutable std::mutex mutex_;
@@ -103,8 +75,7 @@ class ThreadEvaluator final : public Evaluator {
   std::size_t prepared_ = 0;
   std::string prepare_error_;
   Batch batch_;
-  std::map<Key, std::shared_ptr<Guessed>> guessed_;  // this batch's guesses (or the last one's)
-  SpeculationCounts counts_;
+  GuessBook book_;
   std::vector<std::thread> workers_;
 };
 
