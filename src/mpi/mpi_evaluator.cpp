@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -15,6 +16,9 @@ namespace pdw::mpi {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A guess goes out with an index no batch job has, so its result cannot be taken for one.
+constexpr std::uint64_t guess_index = std::uint64_t{1} << 63;
 
 std::atomic<std::uint32_t> next_problem_id{1};
 
@@ -30,8 +34,12 @@ std::atomic<std::uint32_t> next_problem_id{1};
 }  // namespace
 
 MpiEvaluator::MpiEvaluator(const ga::Problem& problem, std::string problem_bytes, const MpiSession& session, Options options)
-    : Evaluator(problem), session_(session), id_(next_problem_id++), per_rank_(static_cast<std::size_t>(session.size()), 0),
-      options_(std::move(options)) {
+    : Evaluator(problem),
+      session_(session),
+      id_(next_problem_id++),
+      per_rank_(static_cast<std::size_t>(session.size()), 0),
+      options_(std::move(options)),
+      held_(static_cast<std::size_t>(session.size())) {
   if (session.rank() != master_rank) throw std::logic_error("MpiEvaluator: only rank 0 hands out evaluations");
   if (!options.master_evaluates && session.size() < 2)
     throw std::runtime_error("MPI: a dedicated master needs at least one more rank to evaluate (mpirun -n 2 or more)");
@@ -73,7 +81,8 @@ MpiEvaluator::MpiEvaluator(const ga::Problem& problem, std::string problem_bytes
   }
 }
 
-void MpiEvaluator::timed_out(int rank, const std::string& what, std::chrono::duration<double> waited) const {
+void MpiEvaluator::timed_out(int rank, const std::string& what, std::chrono::duration<double> waited) {
+  timed_out_ = true;
   session_.end_by_abort();
   throw RankTimeout("MPI rank " + std::to_string(rank) + " has not answered " + what + " in " + significant_text(waited.count(), 3) +
                     " s (the rank timeout is " + significant_text(options_.rank_timeout.count(), 6) +
@@ -82,9 +91,42 @@ void MpiEvaluator::timed_out(int rank, const std::string& what, std::chrono::dur
 
 MpiEvaluator::~MpiEvaluator() {
   try {
+    wait_for_held();
+    local_.reset();
     drop_on_workers();
   } catch (...) {
     // The session is ending anyway.
+  }
+}
+
+void MpiEvaluator::discard_speculation() {
+  book_.discard();
+  wait_for_held();
+}
+
+// A result left unreceived would reach the next evaluator (the final step's, say), so what ranks
+// hold is waited for, and its results thrown away.  A rank that does not answer within the rank
+// timeout is given up on: the job is ending then.
+void MpiEvaluator::wait_for_held() {
+  if (timed_out_) return;
+  Pacing pacing;
+  for (;;) {
+    while (auto m = try_receive(any_source)) {  // a result or a failure: either way the rank is free
+      held_.at(static_cast<std::size_t>(m->source)) = Held{};
+      ++per_rank_[static_cast<std::size_t>(m->source)];
+      pacing.something_happened();
+    }
+    const auto pause = pacing.pause();
+    if (local_ && !local_->idle() && local_->finished(pause)) {
+      held_[master_rank] = Held{};
+      ++per_rank_[master_rank];
+      pacing.something_happened();
+    }
+    bool waiting = false;
+    for (const Held& h : held_)
+      if (h.busy() && Clock::now() - h.since < options_.rank_timeout) waiting = true;
+    if (!waiting) return;
+    if (!(local_ && !local_->idle()) && pause.count() > 0) std::this_thread::sleep_for(pause);
   }
 }
 
@@ -93,61 +135,110 @@ void MpiEvaluator::drop_on_workers() {
   for (int r = 1; r < session_.size(); ++r) send(r, Tag::drop, id);
 }
 
+void MpiEvaluator::check_timeouts() {
+  const auto now = Clock::now();
+  for (std::size_t r = 1; r < held_.size(); ++r) {
+    const Held& h = held_[r];
+    if (!h.busy() || now - h.since <= options_.rank_timeout) continue;
+    timed_out(int(r), h.job ? "job " + std::to_string(*h.job) + " of its batch" : std::string("a guess of the next batch it was given"), now - h.since);
+  }
+}
+
 void MpiEvaluator::run(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
                        std::span<ga::Evaluation> out, std::span<const std::size_t> order) {
-  std::size_t next = 0;            // position in `order` of the next job to hand out
-  std::size_t outstanding = 0;     // jobs handed out whose results are not in
-  // The job each worker rank holds (a rank holds at most one: work goes to ranks as they free up).
-  std::vector<std::optional<std::size_t>> held(per_rank_.size());
-  std::vector<Clock::time_point> since(per_rank_.size());  // when each rank was handed its job
-  const auto hand_to_worker = [&](int rank) {
-    const std::size_t j = order[next++];
-    send(rank, Tag::job, encode_job(id_, j, context, *genomes[j]));
-    held[static_cast<std::size_t>(rank)] = j;
-    since[static_cast<std::size_t>(rank)] = Clock::now();
-    ++outstanding;
-  };
-  const auto check_timeouts = [&] {
-    const auto now = Clock::now();
-    for (std::size_t r = 1; r < held.size(); ++r)
-      if (held[r] && now - since[r] > options_.rank_timeout)
-        timed_out(int(r), "job " + std::to_string(*held[r]) + " of its batch", now - since[r]);
-  };
-  const auto hand_to_self = [&] {
-    const std::size_t j = order[next++];
-    local_->start(j, *genomes[j], context);
-    ++outstanding;
-  };
-  for (int r = 1; r < session_.size() && next < order.size(); ++r) hand_to_worker(r);
-  if (local_ && next < order.size()) hand_to_self();
+  run_batch(genomes, context, out, order, nullptr);
+}
 
+void MpiEvaluator::run_looking_ahead(std::span<const std::vector<double>* const> genomes,
+                                     const ga::EvaluationContext& context, std::span<ga::Evaluation> out,
+                                     std::span<const std::size_t> order, const ga::Lookahead& next) {
+  run_batch(genomes, context, out, order, &next);
+}
+
+void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
+                             std::span<ga::Evaluation> out, std::span<const std::size_t> order, const ga::Lookahead* next) {
+  std::deque<std::size_t> queue = book_.begin(genomes, context, out, order, next);
+  // However the batch ends, its slots are forgotten; a job still out (an exception ended the batch)
+  // settles nothing when it returns.
+  struct EndOfBatch {
+    MpiEvaluator& e;
+    ~EndOfBatch() {
+      e.book_.end();
+      for (Held& h : e.held_) {
+        if (!h.job) continue;
+        h.job.reset();
+        h.orphan = true;
+      }
+    }
+  } end_of_batch{*this};
+
+  const int first = local_ ? master_rank : 1;  // the ranks that evaluate: first … size − 1
+  // The batch's own jobs first (longest first), then the costliest guess.
+  const auto hand_out = [&](int rank) {
+    Held& h = held_[static_cast<std::size_t>(rank)];
+    std::span<const double> genes;
+    ga::EvaluationContext c;
+    if (!queue.empty()) {
+      h.job = queue.front();
+      queue.pop_front();
+      h.index = *h.job;
+      genes = *genomes[*h.job];
+      c = context;
+    } else if ((h.guess = book_.take_guess())) {
+      h.index = guess_index | guesses_sent_++;
+      genes = h.guess->genes;
+      c = h.guess->context;
+    } else {
+      return;
+    }
+    h.since = Clock::now();
+    if (rank == master_rank)
+      local_->start(h.index, genes, c);
+    else
+      send(rank, Tag::job, encode_job(id_, h.index, c, genes));
+  };
+  const auto hand_out_to_idle = [&] {
+    for (int r = first; r < session_.size(); ++r)
+      if (!held_[static_cast<std::size_t>(r)].busy()) hand_out(r);
+  };
+  const auto received = [&](int rank, std::uint64_t index, ga::Evaluation e) {
+    Held& h = held_[static_cast<std::size_t>(rank)];
+    if (!h.busy() || h.index != index)
+      throw std::runtime_error("MPI rank " + std::to_string(rank) + " returned job " + std::to_string(index) +
+                               ", which it was not given");
+    ++per_rank_[static_cast<std::size_t>(rank)];
+    if (h.job) {
+      out[*h.job] = std::move(e);
+      book_.job_done(*h.job);
+    } else if (h.guess) {
+      const std::vector<std::size_t> mine = book_.guess_done(h.guess, std::move(e));
+      queue.insert(queue.end(), mine.begin(), mine.end());
+    }
+    h = Held{};
+  };
+
+  hand_out_to_idle();
   Pacing pacing;
-  while (outstanding > 0) {
+  while (book_.remaining() > 0) {
     while (auto m = try_receive(any_source)) {
-      if (m->tag == Tag::failure) worker_failed(*m);
+      if (m->tag == Tag::failure) {
+        held_.at(static_cast<std::size_t>(m->source)) = Held{};  // it sent this in place of a result
+        worker_failed(*m);
+      }
       if (m->tag != Tag::result) unexpected(*m, "during a batch");
       Result r = decode_result(m->bytes);
-      auto& h = held[static_cast<std::size_t>(m->source)];
-      if (!h || *h != r.index)
-        throw std::runtime_error("MPI rank " + std::to_string(m->source) + " returned job " + std::to_string(r.index) +
-                                 ", which it was not given");
-      out[r.index] = std::move(r.evaluation);
-      h.reset();
-      ++per_rank_[static_cast<std::size_t>(m->source)];
-      --outstanding;
+      received(m->source, r.index, std::move(r.evaluation));
       pacing.something_happened();
-      if (next < order.size()) hand_to_worker(m->source);
+      hand_out_to_idle();
     }
     check_timeouts();
     const auto pause = pacing.pause();
     if (local_ && !local_->idle()) {
       // A pause here ends at once when the local job finishes.
       if (auto done = local_->finished(pause)) {
-        out[done->first] = std::move(done->second);
-        ++per_rank_[master_rank];
-        --outstanding;
+        received(master_rank, done->first, std::move(done->second));
         pacing.something_happened();
-        if (next < order.size()) hand_to_self();
+        hand_out_to_idle();
       }
     } else if (pause.count() > 0) {
       std::this_thread::sleep_for(pause);

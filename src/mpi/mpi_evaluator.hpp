@@ -4,6 +4,14 @@
 // result first: greedy list scheduling, as the thread pool does.  By default rank 0 evaluates too,
 // on a thread of its own, while its main thread hands out work, so N ranks are N evaluators.
 //
+// Given a Lookahead, it speculates as ThreadEvaluator does (ga/guess_book.hpp): a rank the batch
+// leaves idle is handed a guess of the next batch, and a guess still running when the batch ends
+// goes on running while the GA breeds and saves; the next batch takes its evaluation, or waits for
+// it.  Only rank 0's main thread calls MPI, so no new guess is handed out between batches.
+// Results carry no problem, so two MpiEvaluators may take turns only once the first holds nothing:
+// discard_speculation() (which the GA calls when it stops) and the destructor wait for the guesses
+// ranks still hold.
+//
 // The workers build the problem from `problem_bytes` (their ProblemFactory, worker.hpp), so those
 // bytes must describe the very problem given here; results are then bit-identical to any other
 // Evaluator's, whatever the rank count.  A worker's failure becomes std::runtime_error naming the
@@ -16,12 +24,14 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "ga/evaluator.hpp"
+#include "ga/guess_book.hpp"
 #include "mpi/mpi_session.hpp"
 
 namespace pdw::mpi {
@@ -55,25 +65,53 @@ class MpiEvaluator final : public ga::Evaluator {
   MpiEvaluator(const ga::Problem& problem, std::string problem_bytes, const MpiSession& session, Options options);
   MpiEvaluator(const ga::Problem& problem, std::string problem_bytes, const MpiSession& session)
       : MpiEvaluator(problem, std::move(problem_bytes), session, Options{}) {}
-  ~MpiEvaluator() override;  // the workers drop the problem
+  // Waits for the guesses ranks hold (at most the rank timeout); the workers drop the problem.
+  ~MpiEvaluator() override;
 
-  // Evaluations each rank has run so far (index = rank), for benchmarks and tests.
+  // Evaluations each rank has run so far (index = rank; batch jobs and guesses), for benchmarks
+  // and tests.
   const std::vector<std::uint64_t>& evaluations_per_rank() const { return per_rank_; }
+  // Drops the guesses not handed out and waits for those ranks hold (their results would reach the
+  // next evaluator otherwise).
+  void discard_speculation() override;
+  ga::GuessBook::Counts speculation() const { return book_.counts(); }
 
  protected:
   void run(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
            std::span<ga::Evaluation> out, std::span<const std::size_t> order) override;
+  void run_looking_ahead(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
+                         std::span<ga::Evaluation> out, std::span<const std::size_t> order,
+                         const ga::Lookahead& next) override;
 
  private:
+  using Clock = std::chrono::steady_clock;
+  // What a rank is evaluating (for rank 0: its own thread).
+  struct Held {
+    std::optional<std::size_t> job;  // a job of the current batch,
+    ga::GuessTicket guess;           // or a guess,
+    bool orphan = false;             // or a job of a batch an exception abandoned
+    std::uint64_t index = 0;         // the index it was sent with
+    Clock::time_point since;
+    bool busy() const { return job || guess || orphan; }
+  };
+
+  void run_batch(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
+                 std::span<ga::Evaluation> out, std::span<const std::size_t> order, const ga::Lookahead* next);
+  void wait_for_held();
   void drop_on_workers();
+  void check_timeouts();
   // Throws RankTimeout for `rank`, which has not answered `what` in `waited`.
-  [[noreturn]] void timed_out(int rank, const std::string& what, std::chrono::duration<double> waited) const;
+  [[noreturn]] void timed_out(int rank, const std::string& what, std::chrono::duration<double> waited);
 
   const MpiSession& session_;
   std::uint32_t id_;
-  std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master
   std::vector<std::uint64_t> per_rank_;
   Options options_;
+  ga::GuessBook book_;
+  std::vector<Held> held_;  // per rank
+  std::uint64_t guesses_sent_ = 0;
+  bool timed_out_ = false;
+  std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master; goes before held_
 };
 
 }  // namespace pdw::mpi

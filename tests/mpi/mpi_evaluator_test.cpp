@@ -1,12 +1,14 @@
 // The MPI evaluator, run under mpirun with 2 ranks (tests/mpi/CMakeLists.txt): rank 0 runs the
 // tests, rank 1 serves them.  Results must be bit-identical to the thread pool's; both ranks must
-// evaluate; a worker's failure must come back as an error naming it.
+// evaluate; a worker's failure must come back as an error naming it; guesses of the next batch are
+// evaluated by the rank a batch leaves idle, taken by the next batch, and never left behind.
 #include "mpi/mpi_evaluator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "core/version.hpp"
 #include "ga/algorithm.hpp"
@@ -35,6 +37,28 @@ class WhoEvaluates : public ga::Problem {
   }
 };
 
+// WhoEvaluates whose genome 1 takes 300 ms (a straggler), and which counts its evaluations of it
+// on this rank.
+class SlowOne : public WhoEvaluates {
+ public:
+  ga::Evaluation evaluate(std::span<const double> x, const ga::EvaluationContext& c) const override {
+    if (x[0] == 1.0) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ga::Evaluation e = WhoEvaluates::evaluate(x, c);
+    e.fitness += c.stage;  // so that a guess taken under another stage would show
+    return e;
+  }
+};
+
+// A sphere that takes 2 ms an evaluation, so that a stopped GA leaves guesses running.
+class SleepySphere : public ga::testing::ShiftedSphere {
+ public:
+  SleepySphere() : ShiftedSphere(3) {}
+  ga::Evaluation evaluate(std::span<const double> x, const ga::EvaluationContext& c) const override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return ShiftedSphere::evaluate(x, c);
+  }
+};
+
 class Unpreparable : public ga::testing::ShiftedSphere {
  public:
   Unpreparable() : ShiftedSphere(3) {}
@@ -46,6 +70,8 @@ std::unique_ptr<ga::Problem> make_test_problem(std::string_view bytes) {
   if (bytes == "sphere3") return std::make_unique<ga::testing::ShiftedSphere>(3);
   if (bytes == "flaky") return std::make_unique<ga::testing::Flaky>();
   if (bytes == "who") return std::make_unique<WhoEvaluates>();
+  if (bytes == "slow-one") return std::make_unique<SlowOne>();
+  if (bytes == "sleepy-sphere3") return std::make_unique<SleepySphere>();
   if (bytes == "unpreparable") return std::make_unique<Unpreparable>();
   throw std::runtime_error("unknown test problem '" + std::string(bytes) + "'");
 }
@@ -138,6 +164,100 @@ TEST(MpiEvaluator, AGaRunIsTheSameRunAsOnThreads) {
   MpiEvaluator mpi(problem, "sphere3", *session);
   ga::ThreadEvaluator threads(problem, 2);
   EXPECT_EQ(ga::testing::fingerprint(ga::run(problem, s, 11, mpi)), ga::testing::fingerprint(ga::run(problem, s, 11, threads)));
+}
+
+// A lookahead of one piece that needs nothing and guesses one genome.
+class OneGuess final : public ga::Lookahead {
+ public:
+  OneGuess(std::vector<double> genes, ga::EvaluationContext context) : genes_(std::move(genes)), context_(context) {}
+  ga::EvaluationContext context() const override { return context_; }
+  std::size_t pieces() const override { return 1; }
+  const std::vector<std::size_t>& needs(std::size_t) const override { return none_; }
+  std::vector<ga::Guess> guesses(std::size_t, std::span<const ga::Evaluation>) const override { return {{genes_, 1.0}}; }
+
+ private:
+  std::vector<double> genes_;
+  ga::EvaluationContext context_;
+  std::vector<std::size_t> none_;
+};
+
+std::uint64_t evaluations(const MpiEvaluator& mpi) {
+  return mpi.evaluations_per_rank()[0] + mpi.evaluations_per_rank()[1];
+}
+
+// Batch 1 evaluates `first` with a guess of `guess` under stage 0; batch 2 asks for `guess` under
+// `asked`.  Returns batch 2's evaluation.
+ga::Evaluation guess_then_ask(MpiEvaluator& mpi, double first, double guess, std::size_t asked) {
+  const std::vector<double> a{first}, b{guess};
+  const std::vector<const std::vector<double>*> batch1{&a}, batch2{&b};
+  const OneGuess next(b, {0, 0});
+  std::vector<ga::Evaluation> out(1);
+  mpi.evaluate(batch1, {0, 0}, out, {}, &next);
+  EXPECT_EQ(out[0].fitness, first);
+  mpi.evaluate(batch2, {asked, 0}, out);
+  return out[0];
+}
+
+TEST(MpiSpeculation, TheRankABatchLeavesIdleEvaluatesTheGuessAndTheNextBatchTakesIt) {
+  SlowOne problem;
+  MpiEvaluator mpi(problem, "slow-one", *session);
+  // Rank 0's thread takes the straggler, so rank 1 is idle and takes the guess.
+  const ga::Evaluation e = guess_then_ask(mpi, 1.0, 0.25, 0);
+  EXPECT_EQ(e.fitness, 0.25);
+  EXPECT_EQ(e.metrics[0], 1.0) << "the guess was not evaluated by the idle rank";
+  EXPECT_EQ(mpi.speculation().evaluated, 1u);
+  EXPECT_EQ(mpi.speculation().used, 1u);
+  EXPECT_EQ(evaluations(mpi), 2u) << "batch 2 evaluated the genome again";
+}
+
+TEST(MpiSpeculation, AGuessStillRunningWhenItsBatchEndsIsWaitedForNotRedone) {
+  SlowOne problem;
+  MpiEvaluator mpi(problem, "slow-one", *session, MpiEvaluator::Options::dedicated());
+  // Batch 1 ends at once while the only worker rank runs the 300 ms guess; batch 2 waits for it.
+  const auto t0 = std::chrono::steady_clock::now();
+  const ga::Evaluation e = guess_then_ask(mpi, 0.5, 1.0, 0);
+  EXPECT_EQ(e.fitness, 1.0);
+  EXPECT_EQ(mpi.speculation().used, 1u);
+  EXPECT_EQ(evaluations(mpi), 2u);
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(300));
+}
+
+TEST(MpiSpeculation, AGuessIsUsedOnlyUnderItsOwnContext) {
+  SlowOne problem;
+  MpiEvaluator mpi(problem, "slow-one", *session);
+  const ga::Evaluation e = guess_then_ask(mpi, 1.0, 0.25, 1);
+  EXPECT_EQ(e.fitness, 1.25);  // evaluated again, under stage 1
+  EXPECT_EQ(mpi.speculation().used, 0u);
+  EXPECT_EQ(evaluations(mpi), 3u);
+}
+
+ga::GaState run_on(const ga::Problem& problem, ga::Evaluator& ev, ga::GaSettings s, bool speculate, std::size_t stop_after = 0) {
+  s.speculate = speculate;
+  return ga::run(problem, s, 21, ev, [&](const ga::GaState& st, const ga::GenerationStats&) { return stop_after == 0 || st.generation < stop_after; });
+}
+
+TEST(MpiSpeculation, SameRunWithAndWithoutAndAStoppedRunLeavesNothingForTheNextEvaluator) {
+  SleepySphere problem;
+  ga::GaSettings s;
+  s.population = 20;
+  s.generations = 10;
+  s.stages = {{"a", 0, {"error", ga::Statistic::min, ga::Comparison::at_most, 2.0}, 0}, {"b", 1, {}, 0}};
+  ga::ThreadEvaluator threads(problem, 2);
+  const std::string off = ga::testing::fingerprint(run_on(problem, threads, s, false));
+  const std::string stopped = ga::testing::fingerprint(run_on(problem, threads, s, false, 4));
+  for (const bool dedicated : {false, true}) {
+    const auto options = dedicated ? MpiEvaluator::Options::dedicated() : MpiEvaluator::Options{};
+    {
+      MpiEvaluator mpi(problem, "sleepy-sphere3", *session, options);
+      EXPECT_EQ(ga::testing::fingerprint(run_on(problem, mpi, s, true)), off) << "dedicated " << dedicated;
+      EXPECT_GT(mpi.speculation().used, 0u) << "dedicated " << dedicated;
+    }
+    // Stopped while guesses run; a new evaluator at once must not receive their results.
+    MpiEvaluator mpi(problem, "sleepy-sphere3", *session, options);
+    EXPECT_EQ(ga::testing::fingerprint(run_on(problem, mpi, s, true, 4)), stopped) << "dedicated " << dedicated;
+    MpiEvaluator next(problem, "sleepy-sphere3", *session, options);
+    EXPECT_EQ(bits(evaluate(next, random_batch(9, 3, 2))), bits(evaluate(threads, random_batch(9, 3, 2))));
+  }
 }
 
 TEST(MpiEvaluator, AWorkerThatCannotPrepareIsAnErrorNamingTheRank) {
