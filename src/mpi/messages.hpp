@@ -5,6 +5,7 @@
 // (built, or why not), result (a job's Evaluation), failure (what went wrong on that rank).
 // Messages between two ranks arrive in the order they were sent (MPI's non-overtaking rule).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -34,16 +35,21 @@ std::optional<Message> try_receive(int source);
 Message receive(int source);
 
 // How a rank polls while it waits: without pause for 200 µs after the last thing that happened (a
-// reply is often microseconds away), then every 50 µs, so that a rank with nothing to do does not
-// keep a core busy (Open MPI's blocking receive would spin at 100 %).
+// reply is often microseconds away), then every 50 µs, and after longer quiet every twentieth of
+// the quiet time so far, at most every 1 ms: a reply is then noticed at most 5 % late, and a rank
+// with nothing to do (a worker while rank 0 runs the winner's checks, say) costs next to no CPU
+// (Open MPI's blocking receive would spin at 100 %; polling every 50 µs cost an idle rank about a
+// quarter of a core, docs/mpi.md).
 class Pacing {
  public:
   Pacing() { something_happened(); }
   void something_happened() { last_ = Clock::now(); }
-  // How long to wait before polling again: 0 µs, or 50 µs once 200 µs have passed quietly.
+  // How long to wait before polling again.
   std::chrono::microseconds pause() const {
-    return Clock::now() - last_ < std::chrono::microseconds(200) ? std::chrono::microseconds(0)
-                                                                 : std::chrono::microseconds(50);
+    using std::chrono::microseconds;
+    const auto quiet = std::chrono::duration_cast<microseconds>(Clock::now() - last_);
+    if (quiet < microseconds(200)) return microseconds(0);
+    return std::clamp(quiet / 20, microseconds(50), microseconds(1000));
   }
 
  private:
