@@ -39,7 +39,8 @@ MpiEvaluator::MpiEvaluator(const ga::Problem& problem, std::string problem_bytes
       id_(next_problem_id++),
       per_rank_(static_cast<std::size_t>(session.size()), 0),
       options_(std::move(options)),
-      held_(static_cast<std::size_t>(session.size())) {
+      held_(static_cast<std::size_t>(session.size())),
+      queued_(static_cast<std::size_t>(session.size())) {
   if (session.rank() != master_rank) throw std::logic_error("MpiEvaluator: only rank 0 hands out evaluations");
   if (!options.master_evaluates && session.size() < 2)
     throw std::runtime_error("MPI: a dedicated master needs at least one more rank to evaluate (mpirun -n 2 or more)");
@@ -111,8 +112,8 @@ void MpiEvaluator::wait_for_held() {
   if (timed_out_) return;
   Pacing pacing;
   for (;;) {
-    while (auto m = try_receive(any_source)) {  // a result or a failure: either way the rank is free
-      held_.at(static_cast<std::size_t>(m->source)) = Held{};
+    while (auto m = try_receive(any_source)) {  // a result or a failure: either way its job is over
+      next_in_line(m->source);
       ++per_rank_[static_cast<std::size_t>(m->source)];
       pacing.something_happened();
     }
@@ -128,6 +129,14 @@ void MpiEvaluator::wait_for_held() {
     if (!waiting) return;
     if (!(local_ && !local_->idle()) && pause.count() > 0) std::this_thread::sleep_for(pause);
   }
+}
+
+// The rank has answered for what it held: it goes on to the guess queued behind, if any.
+void MpiEvaluator::next_in_line(int rank) {
+  const auto r = static_cast<std::size_t>(rank);
+  held_.at(r) = queued_.at(r).value_or(Held{});
+  queued_[r].reset();
+  held_[r].since = Clock::now();
 }
 
 void MpiEvaluator::drop_on_workers() {
@@ -214,7 +223,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       const std::vector<std::size_t> mine = book_.guess_done(h.guess, std::move(e));
       queue.insert(queue.end(), mine.begin(), mine.end());
     }
-    h = Held{};
+    next_in_line(rank);
   };
 
   hand_out_to_idle();
@@ -222,7 +231,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
   while (book_.remaining() > 0) {
     while (auto m = try_receive(any_source)) {
       if (m->tag == Tag::failure) {
-        held_.at(static_cast<std::size_t>(m->source)) = Held{};  // it sent this in place of a result
+        next_in_line(m->source);  // it sent this in place of a result
         worker_failed(*m);
       }
       if (m->tag != Tag::result) unexpected(*m, "during a batch");
@@ -243,6 +252,20 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     } else if (pause.count() > 0) {
       std::this_thread::sleep_for(pause);
     }
+  }
+  // Rank 0 hands out nothing while the GA records and saves, so each worker rank gets one more guess
+  // queued behind the one it runs and goes on to it without waiting (a worker takes its messages in
+  // order).  Rank 0's own thread takes one job at a time.
+  for (int r = 1; r < session_.size(); ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    if (!held_[i].busy() || queued_[i]) continue;
+    ga::GuessTicket guess = book_.take_guess();
+    if (!guess) break;
+    Held q;
+    q.guess = std::move(guess);
+    q.index = guess_index | guesses_sent_++;
+    send(r, Tag::job, encode_job(id_, q.index, q.guess->context, q.guess->genes));
+    queued_[i] = std::move(q);
   }
 }
 

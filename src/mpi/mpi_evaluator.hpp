@@ -7,7 +7,8 @@
 // Given a Lookahead, it speculates as ThreadEvaluator does (ga/guess_book.hpp): a rank the batch
 // leaves idle is handed a guess of the next batch, and a guess still running when the batch ends
 // goes on running while the GA breeds and saves; the next batch takes its evaluation, or waits for
-// it.  Only rank 0's main thread calls MPI, so no new guess is handed out between batches.
+// it.  Only rank 0's main thread calls MPI, so nothing is handed out between batches: at a batch's
+// end each worker rank that runs a guess gets a second one queued behind it.
 // Results carry no problem, so two MpiEvaluators may take turns only once the first holds nothing:
 // discard_speculation() (which the GA calls when it stops) and the destructor wait for the guesses
 // ranks still hold.
@@ -98,6 +99,7 @@ class MpiEvaluator final : public ga::Evaluator {
   void run_batch(std::span<const std::vector<double>* const> genomes, const ga::EvaluationContext& context,
                  std::span<ga::Evaluation> out, std::span<const std::size_t> order, const ga::Lookahead* next);
   void wait_for_held();
+  void next_in_line(int rank);
   void drop_on_workers();
   void check_timeouts();
   // Throws RankTimeout for `rank`, which has not answered `what` in `waited`.
@@ -108,7 +110,8 @@ class MpiEvaluator final : public ga::Evaluator {
   std::vector<std::uint64_t> per_rank_;
   Options options_;
   ga::GuessBook book_;
-  std::vector<Held> held_;  // per rank
+  std::vector<Held> held_;                   // per rank
+  std::vector<std::optional<Held>> queued_;  // per worker rank: a guess sent behind the one it holds
   std::uint64_t guesses_sent_ = 0;
   bool timed_out_ = false;
   std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master; goes before held_

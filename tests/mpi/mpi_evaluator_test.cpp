@@ -166,17 +166,17 @@ TEST(MpiEvaluator, AGaRunIsTheSameRunAsOnThreads) {
   EXPECT_EQ(ga::testing::fingerprint(ga::run(problem, s, 11, mpi)), ga::testing::fingerprint(ga::run(problem, s, 11, threads)));
 }
 
-// A lookahead of one piece that needs nothing and guesses one genome.
-class OneGuess final : public ga::Lookahead {
+// A lookahead of one piece that needs nothing and guesses the given genomes.
+class Guesses final : public ga::Lookahead {
  public:
-  OneGuess(std::vector<double> genes, ga::EvaluationContext context) : genes_(std::move(genes)), context_(context) {}
+  Guesses(std::vector<ga::Guess> guesses, ga::EvaluationContext context) : guesses_(std::move(guesses)), context_(context) {}
   ga::EvaluationContext context() const override { return context_; }
   std::size_t pieces() const override { return 1; }
   const std::vector<std::size_t>& needs(std::size_t) const override { return none_; }
-  std::vector<ga::Guess> guesses(std::size_t, std::span<const ga::Evaluation>) const override { return {{genes_, 1.0}}; }
+  std::vector<ga::Guess> guesses(std::size_t, std::span<const ga::Evaluation>) const override { return guesses_; }
 
  private:
-  std::vector<double> genes_;
+  std::vector<ga::Guess> guesses_;
   ga::EvaluationContext context_;
   std::vector<std::size_t> none_;
 };
@@ -190,7 +190,7 @@ std::uint64_t evaluations(const MpiEvaluator& mpi) {
 ga::Evaluation guess_then_ask(MpiEvaluator& mpi, double first, double guess, std::size_t asked) {
   const std::vector<double> a{first}, b{guess};
   const std::vector<const std::vector<double>*> batch1{&a}, batch2{&b};
-  const OneGuess next(b, {0, 0});
+  const Guesses next({{b, 1.0}}, {0, 0});
   std::vector<ga::Evaluation> out(1);
   mpi.evaluate(batch1, {0, 0}, out, {}, &next);
   EXPECT_EQ(out[0].fitness, first);
@@ -220,6 +220,21 @@ TEST(MpiSpeculation, AGuessStillRunningWhenItsBatchEndsIsWaitedForNotRedone) {
   EXPECT_EQ(mpi.speculation().used, 1u);
   EXPECT_EQ(evaluations(mpi), 2u);
   EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(300));
+}
+
+TEST(MpiSpeculation, AtABatchsEndAWorkerGetsASecondGuessQueuedBehindTheOneItRuns) {
+  SlowOne problem;
+  MpiEvaluator mpi(problem, "slow-one", *session, MpiEvaluator::Options::dedicated());
+  const std::vector<double> fast{0.5}, slow{1.0}, next_fast{0.25};
+  const std::vector<const std::vector<double>*> batch1{&fast}, batch2{&slow, &next_fast};
+  const Guesses next({{slow, 1.0}, {next_fast, 0.0}}, {0, 0});
+  std::vector<ga::Evaluation> out(2);
+  mpi.evaluate(batch1, {0, 0}, std::span(out).first(1), {}, &next);  // ends with the slow guess running
+  mpi.evaluate(batch2, {0, 0}, out);
+  EXPECT_EQ(out[0].fitness, 1.0);
+  EXPECT_EQ(out[1].fitness, 0.25);
+  EXPECT_EQ(mpi.speculation().used, 2u) << "the second guess was not queued on the worker";
+  EXPECT_EQ(evaluations(mpi), 3u);
 }
 
 TEST(MpiSpeculation, AGuessIsUsedOnlyUnderItsOwnContext) {
