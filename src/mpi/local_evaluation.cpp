@@ -1,6 +1,5 @@
 #include "mpi/local_evaluation.hpp"
 
-#include <cassert>
 #include <stdexcept>
 
 namespace pdw::mpi {
@@ -27,24 +26,21 @@ LocalEvaluation::~LocalEvaluation() {
 }
 
 void LocalEvaluation::start(std::size_t index, std::span<const double> genes, const ga::EvaluationContext& context) {
-  assert(!in_hand_);
   {
     std::lock_guard lock(mutex_);
-    job_ = index;
-    genes_ = genes;
-    context_ = context;
+    jobs_.push_back({index, genes, context});
   }
-  in_hand_ = true;
+  ++in_hand_;
   wake_.notify_one();
 }
 
 std::optional<std::pair<std::size_t, ga::Evaluation>> LocalEvaluation::finished(std::chrono::microseconds wait) {
-  if (!in_hand_) return std::nullopt;
+  if (in_hand_ == 0) return std::nullopt;
   std::unique_lock lock(mutex_);
-  if (!done_.wait_for(lock, wait, [&] { return result_.has_value(); })) return std::nullopt;
-  auto r = std::move(result_);
-  result_.reset();
-  in_hand_ = false;
+  if (!done_.wait_for(lock, wait, [&] { return !results_.empty(); })) return std::nullopt;
+  auto r = std::move(results_.front());
+  results_.pop_front();
+  --in_hand_;
   return r;
 }
 
@@ -65,22 +61,18 @@ void LocalEvaluation::work() {
   done_.notify_one();
   if (!error.empty()) return;
   for (;;) {
-    std::size_t index;
-    std::span<const double> genes;
-    ga::EvaluationContext context;
+    Job job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || job_.has_value(); });
+      wake_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
       if (stopping_) break;
-      index = *job_;
-      job_.reset();
-      genes = genes_;
-      context = context_;
+      job = jobs_.front();
+      jobs_.pop_front();
     }
-    ga::Evaluation e = evaluate_(genes, context);
+    ga::Evaluation e = evaluate_(job.genes, job.context);
     {
       std::lock_guard lock(mutex_);
-      result_.emplace(index, std::move(e));
+      results_.emplace_back(job.index, std::move(e));
     }
     done_.notify_one();
   }

@@ -1,10 +1,13 @@
 #pragma once
-// One evaluation at a time on a thread of its own: how the MPI master evaluates too while its main
-// thread keeps handing out work (only that main thread calls MPI).  The thread runs
-// problem.prepare_thread() when it starts and finish_thread() when it stops.
+// Evaluations one after another on a thread of its own: how the MPI master evaluates too while its
+// main thread keeps handing out work (only that main thread calls MPI).  Jobs queue up in the order
+// started (the MPI evaluator queues a second guess behind the one running at a batch's end) and
+// their results come back in that order.  The thread runs problem.prepare_thread() when it starts
+// and finish_thread() when it stops.
 
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <cstddef>
 #include <mutex>
 #include <optional>
@@ -26,11 +29,12 @@ class LocalEvaluation {
   LocalEvaluation(const LocalEvaluation&) = delete;
   LocalEvaluation& operator=(const LocalEvaluation&) = delete;
 
-  // No job in hand: none started, or the last one's result taken.
-  bool idle() const { return !in_hand_; }
-  // Starts evaluating `genes` (which must outlive the job) as job `index`.  Only when idle().
+  // No job in hand: every job started has had its result taken.
+  bool idle() const { return in_hand_ == 0; }
+  // Queues `genes` (which must outlive the job) as job `index`.
   void start(std::size_t index, std::span<const double> genes, const ga::EvaluationContext& context);
-  // The job's (index, evaluation) once it is done, waiting at most `wait`; nothing if not done yet.
+  // The oldest job's (index, evaluation) once it is done, waiting at most `wait`; nothing if not
+  // done yet.
   std::optional<std::pair<std::size_t, ga::Evaluation>> finished(std::chrono::microseconds wait);
 
  private:
@@ -44,11 +48,14 @@ class LocalEvaluation {
   bool prepared_ = false;
   std::string prepare_error_;
   bool stopping_ = false;
-  bool in_hand_ = false;  // caller's view: a job started and its result not taken (caller's thread only)
-  std::optional<std::size_t> job_;    // the job waiting for the thread
-  std::span<const double> genes_;
-  ga::EvaluationContext context_;
-  std::optional<std::pair<std::size_t, ga::Evaluation>> result_;
+  std::size_t in_hand_ = 0;  // caller's view: jobs started whose result is not taken (caller's thread only)
+  struct Job {
+    std::size_t index;
+    std::span<const double> genes;
+    ga::EvaluationContext context;
+  };
+  std::deque<Job> jobs_;  // waiting for the thread
+  std::deque<std::pair<std::size_t, ga::Evaluation>> results_;
   std::thread thread_;
 };
 

@@ -119,7 +119,7 @@ void MpiEvaluator::wait_for_held() {
     }
     const auto pause = pacing.pause();
     if (local_ && !local_->idle() && local_->finished(pause)) {
-      held_[master_rank] = Held{};
+      next_in_line(master_rank);
       ++per_rank_[master_rank];
       pacing.something_happened();
     }
@@ -253,10 +253,10 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       std::this_thread::sleep_for(pause);
     }
   }
-  // Rank 0 hands out nothing while the GA records and saves, so each worker rank gets one more guess
-  // queued behind the one it runs and goes on to it without waiting (a worker takes its messages in
-  // order).  Rank 0's own thread takes one job at a time.
-  for (int r = 1; r < session_.size(); ++r) {
+  // Rank 0 hands out nothing while the GA records and saves, so each rank (rank 0's own thread too)
+  // gets one more guess queued behind the one it runs and goes on to it without waiting (a worker
+  // takes its messages in order, rank 0's thread its jobs).
+  for (int r = first; r < session_.size(); ++r) {
     const auto i = static_cast<std::size_t>(r);
     if (!held_[i].busy() || queued_[i]) continue;
     ga::GuessTicket guess = book_.take_guess();
@@ -264,7 +264,10 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     Held q;
     q.guess = std::move(guess);
     q.index = guess_index | guesses_sent_++;
-    send(r, Tag::job, encode_job(id_, q.index, q.guess->context, q.guess->genes));
+    if (r == master_rank)
+      local_->start(q.index, q.guess->genes, q.guess->context);
+    else
+      send(r, Tag::job, encode_job(id_, q.index, q.guess->context, q.guess->genes));
     queued_[i] = std::move(q);
   }
 }

@@ -8,7 +8,7 @@
 // leaves idle is handed a guess of the next batch, and a guess still running when the batch ends
 // goes on running while the GA breeds and saves; the next batch takes its evaluation, or waits for
 // it.  Only rank 0's main thread calls MPI, so nothing is handed out between batches: at a batch's
-// end each worker rank that runs a guess gets a second one queued behind it.
+// end each rank that runs a guess (rank 0's own thread too) gets a second one queued behind it.
 // Results carry no problem, so two MpiEvaluators may take turns only once the first holds nothing:
 // discard_speculation() (which the GA calls when it stops) and the destructor wait for the guesses
 // ranks still hold.
@@ -111,7 +111,7 @@ class MpiEvaluator final : public ga::Evaluator {
   Options options_;
   ga::GuessBook book_;
   std::vector<Held> held_;                   // per rank
-  std::vector<std::optional<Held>> queued_;  // per worker rank: a guess sent behind the one it holds
+  std::vector<std::optional<Held>> queued_;  // per rank: a guess queued behind the one it holds
   std::uint64_t guesses_sent_ = 0;
   bool timed_out_ = false;
   std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master; goes before held_

@@ -23,7 +23,7 @@ fi
 if wait "$launcher"; then fail "the job with a stopped rank exited 0"; fi
 took=$((SECONDS - stopped))
 kill -9 "$rank1" 2> /dev/null || true  # should mpirun have left it stopped
-grep -q "pdw: error: MPI rank 1 has not answered job [0-9]* of its batch in [0-9.]* s (the rank timeout is 2 s): it is stopped, hung or far too slow, so the job ends; $work/hung holds the checkpoint of the last completed generation: continue with the same command and --resume" "$work/hung.txt" ||
+grep -Eq "pdw: error: MPI rank 1 has not answered (job [0-9]+ of its batch|a guess of the next batch it was given) in [0-9.]* s \\(the rank timeout is 2 s\\): it is stopped, hung or far too slow, so the job ends; $work/hung holds the checkpoint of the last completed generation: continue with the same command and --resume" "$work/hung.txt" ||
   { cat "$work/hung.txt" >&2; fail "rank 0 did not name the silent rank and the checkpoint"; }
 at=$(($(wc -l < "$work/hung/evolution.csv") - 2))
 ((at < 40)) || fail "the run with a stopped rank finished all 40 generations"
