@@ -118,7 +118,8 @@ void MpiEvaluator::wait_for_held() {
       pacing.something_happened();
     }
     const auto pause = pacing.pause();
-    if (local_ && !local_->idle() && local_->finished(pause)) {
+    const bool local_busy = local_ && !local_->idle();
+    if (local_busy && local_->finished(pause)) {  // the wait ends at once when the local job does
       next_in_line(master_rank);
       ++per_rank_[master_rank];
       pacing.something_happened();
@@ -127,7 +128,7 @@ void MpiEvaluator::wait_for_held() {
     for (const Held& h : held_)
       if (h.busy() && Clock::now() - h.since < options_.rank_timeout) waiting = true;
     if (!waiting) return;
-    if (!(local_ && !local_->idle()) && pause.count() > 0) std::this_thread::sleep_for(pause);
+    if (!local_busy && pause.count() > 0) std::this_thread::sleep_for(pause);
   }
 }
 
@@ -137,6 +138,14 @@ void MpiEvaluator::next_in_line(int rank) {
   held_.at(r) = queued_.at(r).value_or(Held{});
   queued_[r].reset();
   held_[r].since = Clock::now();
+}
+
+// Rank 0's own thread, or a message to the worker rank.
+void MpiEvaluator::start_on(int rank, std::uint64_t index, std::span<const double> genes, const ga::EvaluationContext& context) {
+  if (rank == master_rank)
+    local_->start(index, genes, context);
+  else
+    send(rank, Tag::job, encode_job(id_, index, context, genes));
 }
 
 void MpiEvaluator::drop_on_workers() {
@@ -201,10 +210,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       return;
     }
     h.since = Clock::now();
-    if (rank == master_rank)
-      local_->start(h.index, genes, c);
-    else
-      send(rank, Tag::job, encode_job(id_, h.index, c, genes));
+    start_on(rank, h.index, genes, c);
   };
   const auto hand_out_to_idle = [&] {
     for (int r = first; r < session_.size(); ++r)
@@ -264,10 +270,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     Held q;
     q.guess = std::move(guess);
     q.index = guess_index | guesses_sent_++;
-    if (r == master_rank)
-      local_->start(q.index, q.guess->genes, q.guess->context);
-    else
-      send(r, Tag::job, encode_job(id_, q.index, q.guess->context, q.guess->genes));
+    start_on(r, q.index, q.guess->genes, q.guess->context);
     queued_[i] = std::move(q);
   }
 }

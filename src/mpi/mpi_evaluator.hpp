@@ -100,6 +100,7 @@ class MpiEvaluator final : public ga::Evaluator {
                  std::span<ga::Evaluation> out, std::span<const std::size_t> order, const ga::Lookahead* next);
   void wait_for_held();
   void next_in_line(int rank);
+  void start_on(int rank, std::uint64_t index, std::span<const double> genes, const ga::EvaluationContext& context);
   void drop_on_workers();
   void check_timeouts();
   // Throws RankTimeout for `rank`, which has not answered `what` in `waited`.

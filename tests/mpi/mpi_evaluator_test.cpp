@@ -37,8 +37,7 @@ class WhoEvaluates : public ga::Problem {
   }
 };
 
-// WhoEvaluates whose genome 1 takes 300 ms (a straggler), and which counts its evaluations of it
-// on this rank.
+// WhoEvaluates whose genome 1 takes 300 ms (a straggler) and whose fitness adds the stage.
 class SlowOne : public WhoEvaluates {
  public:
   ga::Evaluation evaluate(std::span<const double> x, const ga::EvaluationContext& c) const override {
