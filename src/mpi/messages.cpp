@@ -23,6 +23,10 @@ std::optional<Message> try_receive(int source) {
   int waiting = 0;
   MPI_Status status;
   check(MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status), "MPI_Iprobe");
+  // Open MPI's MPI_Iprobe, finding nothing, makes progress and returns: a message that progress
+  // has just brought in is seen only by the next call.  Probing once per pause would notice each
+  // message a pause late (a worker's probe missed every job waiting for it, docs/mpi.md).
+  if (!waiting) check(MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status), "MPI_Iprobe");
   if (!waiting) return std::nullopt;
   int size = 0;
   check(MPI_Get_count(&status, MPI_BYTE, &size), "MPI_Get_count");

@@ -42,6 +42,12 @@ Message receive(int source);
 // quarter of a core, docs/mpi.md).
 class Pacing {
  public:
+  // How long rank 0 may wait when no worker rank can run dry (each has work queued behind the job
+  // it runs): shorter than almost any evaluation, and rank 0's main thread, which shares a core
+  // with rank 0's own evaluating thread, then wakes 1000 times a second rather than every 50 µs
+  // (it used 0.19 s of CPU over a 2.5 s GA, 0.05 s this way; docs/mpi.md).
+  static constexpr std::chrono::microseconds unhurried{1000};
+
   Pacing() { something_happened(); }
   void something_happened() { last_ = Clock::now(); }
   // How long to wait before polling again.

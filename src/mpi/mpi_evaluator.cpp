@@ -153,6 +153,14 @@ void MpiEvaluator::drop_on_workers() {
   for (int r = 1; r < session_.size(); ++r) send(r, Tag::drop, id);
 }
 
+// A worker rank running its last piece of work waits for rank 0 once it returns it.  (Rank 0's own
+// thread does not: a wait for it ends the moment it finishes.)
+bool MpiEvaluator::worker_may_run_dry() const {
+  for (std::size_t r = 1; r < held_.size(); ++r)
+    if (held_[r].busy() && !queued_[r]) return true;
+  return false;
+}
+
 void MpiEvaluator::check_timeouts() {
   const auto now = Clock::now();
   for (std::size_t r = 1; r < held_.size(); ++r) {
@@ -182,18 +190,28 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     MpiEvaluator& e;
     ~EndOfBatch() {
       e.book_.end();
-      for (Held& h : e.held_) {
-        if (!h.job) continue;
+      const auto orphan = [](Held& h) {
+        if (!h.job) return;
         h.job.reset();
         h.orphan = true;
-      }
+      };
+      for (Held& h : e.held_) orphan(h);
+      for (auto& q : e.queued_)
+        if (q) orphan(*q);
     }
   } end_of_batch{*this};
 
   const int first = local_ ? master_rank : 1;  // the ranks that evaluate: first … size − 1
-  // The batch's own jobs first (longest first), then the costliest guess.
+  const auto evaluators = static_cast<std::size_t>(session_.size() - first);
+  // The batch's own jobs first (longest first), then the costliest guess.  A rank that runs one
+  // gets a second queued behind it, and goes on to it without waiting for rank 0 to notice its
+  // result and answer (a worker waited 0.6 ms for each job of 8 ms that way, docs/mpi.md); only
+  // the batch's last jobs wait for whichever rank is free first, as greedy list scheduling would.
   const auto hand_out = [&](int rank) {
-    Held& h = held_[static_cast<std::size_t>(rank)];
+    const auto i = static_cast<std::size_t>(rank);
+    const bool behind = held_[i].busy();
+    if (behind && (queued_[i] || (!queue.empty() && queue.size() <= evaluators))) return;
+    Held h;
     std::span<const double> genes;
     ga::EvaluationContext c;
     if (!queue.empty()) {
@@ -209,12 +227,18 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     } else {
       return;
     }
-    h.since = Clock::now();
+    h.since = Clock::now();  // for a queued one, next_in_line sets it again when its rank starts it
     start_on(rank, h.index, genes, c);
+    if (behind)
+      queued_[i] = std::move(h);
+    else
+      held_[i] = std::move(h);
   };
+  // Every idle rank gets work before any rank gets a second piece.
   const auto hand_out_to_idle = [&] {
-    for (int r = first; r < session_.size(); ++r)
-      if (!held_[static_cast<std::size_t>(r)].busy()) hand_out(r);
+    for (const bool second : {false, true})
+      for (int r = first; r < session_.size(); ++r)
+        if (held_[static_cast<std::size_t>(r)].busy() == second) hand_out(r);
   };
   const auto received = [&](int rank, std::uint64_t index, ga::Evaluation e) {
     Held& h = held_[static_cast<std::size_t>(rank)];
@@ -247,7 +271,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       hand_out_to_idle();
     }
     check_timeouts();
-    const auto pause = pacing.pause();
+    const auto pause = worker_may_run_dry() ? pacing.pause() : Pacing::unhurried;
     if (local_ && !local_->idle()) {
       // A pause here ends at once when the local job finishes.
       if (auto done = local_->finished(pause)) {
@@ -258,20 +282,6 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     } else if (pause.count() > 0) {
       std::this_thread::sleep_for(pause);
     }
-  }
-  // Rank 0 hands out nothing while the GA records and saves, so each rank (rank 0's own thread too)
-  // gets one more guess queued behind the one it runs and goes on to it without waiting (a worker
-  // takes its messages in order, rank 0's thread its jobs).
-  for (int r = first; r < session_.size(); ++r) {
-    const auto i = static_cast<std::size_t>(r);
-    if (!held_[i].busy() || queued_[i]) continue;
-    ga::GuessTicket guess = book_.take_guess();
-    if (!guess) break;
-    Held q;
-    q.guess = std::move(guess);
-    q.index = guess_index | guesses_sent_++;
-    start_on(r, q.index, q.guess->genes, q.guess->context);
-    queued_[i] = std::move(q);
   }
 }
 

@@ -1,14 +1,17 @@
 #pragma once
 // The ga::Evaluator over MPI ranks, on rank 0 (the master).  Each batch's jobs go out longest first
-// (the Evaluator's order), one to each rank, and the next job goes to whichever rank returns a
-// result first: greedy list scheduling, as the thread pool does.  By default rank 0 evaluates too,
-// on a thread of its own, while its main thread hands out work, so N ranks are N evaluators.
+// (the Evaluator's order), one to each rank and then a second to each, queued behind the first,
+// and the next job goes to whichever rank returns a result first: greedy list scheduling, as the
+// thread pool does, except that a rank never waits for rank 0 to answer before starting its next
+// job.  The batch's last jobs (no more than there are ranks) are not queued, so they go to
+// whichever rank is free first.  By default rank 0 evaluates too, on a thread of its own, while
+// its main thread hands out work, so N ranks are N evaluators.
 //
-// Given a Lookahead, it speculates as ThreadEvaluator does (ga/guess_book.hpp): a rank the batch
-// leaves idle is handed a guess of the next batch, and a guess still running when the batch ends
-// goes on running while the GA breeds and saves; the next batch takes its evaluation, or waits for
-// it.  Only rank 0's main thread calls MPI, so nothing is handed out between batches: at a batch's
-// end each rank that runs a guess (rank 0's own thread too) gets a second one queued behind it.
+// Given a Lookahead, it speculates as ThreadEvaluator does (ga/guess_book.hpp): once the batch's
+// jobs are all out, ranks are handed guesses of the next batch, and a guess still running when the
+// batch ends goes on running while the GA breeds and saves; the next batch takes its evaluation,
+// or waits for it.  Only rank 0's main thread calls MPI, so nothing is handed out between batches:
+// what each rank holds then (a guess and one queued behind it) covers that gap.
 // Results carry no problem, so two MpiEvaluators may take turns only once the first holds nothing:
 // discard_speculation() (which the GA calls when it stops) and the destructor wait for the guesses
 // ranks still hold.
@@ -103,6 +106,7 @@ class MpiEvaluator final : public ga::Evaluator {
   void start_on(int rank, std::uint64_t index, std::span<const double> genes, const ga::EvaluationContext& context);
   void drop_on_workers();
   void check_timeouts();
+  bool worker_may_run_dry() const;
   // Throws RankTimeout for `rank`, which has not answered `what` in `waited`.
   [[noreturn]] void timed_out(int rank, const std::string& what, std::chrono::duration<double> waited);
 

@@ -5,6 +5,7 @@
 #include "mpi/mpi_evaluator.hpp"
 
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -58,6 +59,23 @@ class SleepySphere : public ga::testing::ShiftedSphere {
   }
 };
 
+// WhoEvaluates that takes 50 ms, with metric "next": whether the rank's next job had reached it when
+// this one ended (it had if rank 0 queued it behind this one rather than waiting for the result).
+class SeesTheNextJob : public WhoEvaluates {
+ public:
+  std::vector<std::string> metric_names() const override { return {"rank", "next"}; }
+  ga::Evaluation evaluate(std::span<const double> x, const ga::EvaluationContext& c) const override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // Open MPI's MPI_Iprobe makes progress when it finds nothing and says so: a message that has
+    // arrived is seen by the next call.
+    int waiting = 0;
+    for (int tries = 0; tries < 10 && !waiting; ++tries) MPI_Iprobe(master_rank, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, MPI_STATUS_IGNORE);
+    ga::Evaluation e = WhoEvaluates::evaluate(x, c);
+    e.metrics.push_back(waiting);
+    return e;
+  }
+};
+
 class Unpreparable : public ga::testing::ShiftedSphere {
  public:
   Unpreparable() : ShiftedSphere(3) {}
@@ -71,6 +89,7 @@ std::unique_ptr<ga::Problem> make_test_problem(std::string_view bytes) {
   if (bytes == "who") return std::make_unique<WhoEvaluates>();
   if (bytes == "slow-one") return std::make_unique<SlowOne>();
   if (bytes == "sleepy-sphere3") return std::make_unique<SleepySphere>();
+  if (bytes == "sees-the-next-job") return std::make_unique<SeesTheNextJob>();
   if (bytes == "unpreparable") return std::make_unique<Unpreparable>();
   throw std::runtime_error("unknown test problem '" + std::string(bytes) + "'");
 }
@@ -152,6 +171,21 @@ TEST(MpiEvaluator, ADedicatedMasterLeavesEveryJobToTheOtherRanks) {
   const auto out = evaluate(mpi, random_batch(12, 1, 4));
   for (const auto& e : out) EXPECT_EQ(e.metrics[0], 1.0);
   EXPECT_EQ(mpi.evaluations_per_rank()[0], 0u);
+}
+
+TEST(MpiEvaluator, ARankHasItsNextJobQueuedBehindTheOneItRunsExceptForTheBatchsLastJobs) {
+  SeesTheNextJob problem;
+  MpiEvaluator mpi(problem, "sees-the-next-job", *session, MpiEvaluator::Options::dedicated());
+  const std::vector<std::vector<double>> genomes{{0.1}, {0.2}, {0.3}, {0.4}};
+  std::vector<ga::Evaluation> out(4);
+  mpi.evaluate(pointers(genomes), {0, 0}, out, std::vector<double>{4, 3, 2, 1});  // run in this order
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(out[i].fitness, genomes[i][0]);
+  // Job 1 went out with job 0; job 1's own follower was sent when job 0's result came back, which
+  // is likely but not certain to beat job 1's 50 ms, so it is not checked.  The last job (one
+  // evaluating rank: the last one) waits for the rank to be free.
+  EXPECT_EQ(out[0].metrics[1], 1.0) << "job 1 was not queued behind job 0";
+  EXPECT_EQ(out[2].metrics[1], 0.0) << "the batch's last job was queued behind another";
+  EXPECT_EQ(out[3].metrics[1], 0.0);
 }
 
 TEST(MpiEvaluator, AGaRunIsTheSameRunAsOnThreads) {
