@@ -97,17 +97,30 @@ py::object basin(const Walker& walker, const std::string& theta, const std::stri
 }
 
 py::object evolve(const std::string& config, const std::string& out, const std::map<std::string, std::string>& fields,
-                  const std::vector<std::string>& start_from, bool resume, const py::object& progress) {
+                  const std::vector<std::string>& start_from, bool resume, bool force, const py::object& progress) {
   commands::EvolveRequest r;
   r.config = config;
   r.out = out;
   r.resume = resume;
+  r.force = force;
   r.start_from = start_from;
   for (const auto& [key, text] : fields) r.fields.push_back({key, key, text});
   commands::EvolveProgress p;
   const auto told = hook<const std::string&>(progress);
   p.on_generation = [told](const evolve::GenerationProgress& g) { told(g.line()); };
-  const auto result = keyworded({}, [&] { return commands::evolve(r, p); });
+  // What the user should know once (a resume with the legacy settings of a key its run predates) is
+  // what the CLI says on stderr, and Python says with a warning.
+  p.on_note = [](const std::string& note) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) != 0) throw py::error_already_set();  // warnings as errors
+  };
+  const auto result = keyworded({}, [&] {
+    try {
+      return commands::evolve(r, p);
+    } catch (const commands::RunInFolder& e) {
+      throw commands::Failure(commands::Failure::Kind::bad_request, std::string(e.what()) + " (resume=True continues it, force=True replaces it)");
+    }
+  });
   return py::dict(py::arg("best") = result.best.string(), py::arg("verdict") = result.verdict_line(),
                   py::arg("robust") = result.outcome.robust, py::arg("best_steps") = result.outcome.best_steps,
                   py::arg("config") = python_of(io::to_json(result.config)));
@@ -151,7 +164,8 @@ void bind_commands(py::module_& m) {
         "From which start the walk converges onto the walker's orbit (pdw basin): basin.json's document");
   m.def("evolve", &evolve, py::arg("config") = "", py::kw_only(), py::arg("out") = "evolve-out",
         py::arg("fields") = std::map<std::string, std::string>{}, py::arg("start_from") = std::vector<std::string>{},
-        py::arg("resume") = false, py::arg("progress") = py::none(), "The paper's GA (pdw evolve) into folder `out`");
+        py::arg("resume") = false, py::arg("force") = false, py::arg("progress") = py::none(),
+        "The paper's GA (pdw evolve) into folder `out`");
 #if defined(PDW_HAS_RENDER)
   m.def("render", &render, py::arg("walker"), py::kw_only(), py::arg("mp4") = "", py::arg("frames") = "", py::arg("filmstrip") = "",
         py::arg("seconds") = 10.0, py::arg("steps") = py::none(), py::arg("size") = "1280x720", py::arg("camera") = "follow",

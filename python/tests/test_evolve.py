@@ -70,3 +70,30 @@ def test_an_exception_in_the_progress_callback_stops_the_run(config, tmp_path):
 def test_a_bad_field_names_its_key(config, tmp_path):
     with pytest.raises(ValueError, match="ga.population"):
         pdw.evolve(str(config), out=str(tmp_path / "run"), fields={"ga.population": "0"})
+
+
+def test_a_folder_holding_a_run_is_refused_unless_resumed_or_replaced(config, tmp_path):
+    out = str(tmp_path / "run")
+    first = pdw.evolve(str(config), out=out)
+    with pytest.raises(ValueError, match=r"holds an evolution run .*\(resume=True continues it, force=True replaces it\)"):
+        pdw.evolve(str(config), out=out, fields={"ga.seed": "2"})
+    again = pdw.evolve(str(config), out=out, fields={"ga.seed": "2"}, force=True)
+    assert again["config"]["ga"]["seed"] == 2 and json.loads((tmp_path / "run" / "config.json").read_text())["ga"]["seed"] == 2
+    assert first["config"]["ga"]["seed"] == 1
+    with pytest.raises(ValueError, match="resume and force"):
+        pdw.evolve(str(config), out=out, resume=True, force=True)
+
+
+def test_a_resume_with_the_legacy_settings_of_a_key_the_run_predates_warns(config, tmp_path):
+    stability = config.read_text().replace("[walker]\n", '[walker]\nfitness = "stability"\n')
+    config.write_text(stability)
+    with pytest.raises(ValueError, match='walker.fitness. = "stability" needs certify.required = true'):
+        pdw.evolve(str(config), out=str(tmp_path / "refused"))  # a bad config is bad input, as on the CLI
+    config.write_text(stability + "[certify]\nrequired = true\n")
+    out = tmp_path / "run"
+    pdw.evolve(str(config), out=str(out), fields={"ga.generations": "1"})
+    echo = json.loads((out / "config.json").read_text())
+    del echo["stability"]["max_period"], echo["stability"]["period_rule"]  # as a run made before the key
+    (out / "config.json").write_text(json.dumps(echo, indent=2) + "\n")
+    with pytest.warns(UserWarning, match="checkpoint predates stability.max_period: resuming with stability.max_period = 2"):
+        pdw.evolve(str(config), out=str(out), fields={"ga.generations": "1"}, resume=True)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "evolve/experiment_fields.hpp"
+#include "io/input_file.hpp"
 #include "io/walker_file.hpp"
 
 namespace pdw::io {
@@ -53,7 +54,7 @@ struct ConfigReader {
 
   std::string name(const std::string& key) const { return "config '" + source + "': key '" + key + "'"; }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error(name(key) + " " + what);
+    throw InputError(name(key) + " " + what);
   }
 
   [[noreturn]] void bad(const std::string& key, const json& v, const evolve::Setting& s) const {
@@ -163,7 +164,7 @@ json to_json(const evolve::ExperimentConfig& config) {
 
 evolve::ExperimentConfig experiment_config_from_json(const json& root, const std::string& source, const fs::path& base_dir) {
   const ConfigReader r{source, base_dir};
-  if (!root.is_object()) throw std::runtime_error("config '" + source + "': expected tables of keys at the top level");
+  if (!root.is_object()) throw InputError("config '" + source + "': expected tables of keys at the top level");
   evolve::ExperimentConfig c = evolve::paper_config();
   std::string sections;
   for (const auto& s : evolve::config_sections()) sections += (sections.empty() ? "" : ", ") + s.name;
@@ -188,7 +189,7 @@ evolve::ExperimentConfig experiment_config_from_json(const json& root, const std
   try {
     evolve::validate(c);
   } catch (const evolve::SettingError& e) {
-    throw std::runtime_error("config '" + source + "': " + e.what());
+    throw InputError("config '" + source + "': " + e.what());
   }
   return c;
 }

@@ -15,8 +15,9 @@ namespace pdw::io {
 
 nlohmann::json to_json(const evolve::ExperimentConfig& config);
 
-// Keys left out keep the paper's defaults; unknown keys and bad values throw std::runtime_error
-// "config 'SOURCE': key 'K' = V: expected ...".  Relative walker.start_from paths are taken
+// Keys left out keep the paper's defaults; unknown keys and bad values throw InputError
+// (io/input_file.hpp) or, for a value out of its range, evolve::SettingError: "config 'SOURCE': key
+// 'K' = V: expected ...".  Relative walker.start_from paths are taken
 // relative to `base_dir` (the config file's folder) and their walker files are read.
 evolve::ExperimentConfig experiment_config_from_json(const nlohmann::json& json, const std::string& source,
                                                      const std::filesystem::path& base_dir);

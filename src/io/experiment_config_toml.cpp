@@ -29,7 +29,7 @@ json node_json(const toml::node& n, const std::string& source) {
   if (const auto* v = n.as_string()) return v->get();
   std::ostringstream s;
   s << "config '" << source << "': line " << n.source().begin.line << " holds a date or time, which no key takes";
-  throw std::runtime_error(s.str());
+  throw InputError(s.str());
 }
 
 }  // namespace
@@ -40,7 +40,7 @@ json toml_as_json(const std::string& text, const std::string& source) {
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << "config '" << source << "': not valid TOML at line " << e.source().begin.line << ": " << e.description();
-    throw std::runtime_error(s.str());
+    throw InputError(s.str());
   }
 }
 
@@ -57,12 +57,12 @@ json config_json(const std::filesystem::path& path) {
     text = read_input_file(path, kMaxConfigBytes, "config");
     j = path.extension() == ".json" ? parse_json_input(text) : toml_as_json(text, path.string());
   } catch (const InputError& e) {
-    throw std::runtime_error("config '" + path.string() + "': " + e.what());
+    throw InputError("config '" + path.string() + "': " + e.what());
   }
   // A config that sets nothing would run the paper's full experiment (300 generations at slope
   // 0.2974) without a word: an empty file given by mistake is more likely than that wish.
   if (j.is_object() && j.empty())
-    throw std::runtime_error("config '" + path.string() +
+    throw InputError("config '" + path.string() +
                              "' sets no key (it is empty or only comments); the paper's full experiment is "
                              "assets/configs/paper.toml, every key at the paper's value");
   return j;

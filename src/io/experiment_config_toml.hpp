@@ -14,7 +14,7 @@
 
 namespace pdw::io {
 
-// Throws std::runtime_error "config 'FILE': ..." naming the key.
+// Throws InputError (io/input_file.hpp) or evolve::SettingError "config 'FILE': ..." naming the key.
 evolve::ExperimentConfig load_experiment_config(const std::filesystem::path& path);
 // The config, and which of `keys` ("section.name", not [[stage]] keys) the file leaves out: a run's
 // echo that predates a key (evolve/resume_check.hpp's keys_added_later).
@@ -27,7 +27,7 @@ ConfigAndGaps load_experiment_config(const std::filesystem::path& path, const st
 evolve::ExperimentConfig parse_experiment_config(const std::string& toml_text, const std::string& source);
 
 // TOML as JSON, keeping integers and floats apart: tables become objects, [[arrays]] arrays.
-// Throws std::runtime_error "config 'SOURCE': not valid TOML at line N: ...".
+// Throws InputError "config 'SOURCE': not valid TOML at line N: ...".
 nlohmann::json toml_as_json(const std::string& toml_text, const std::string& source);
 
 }  // namespace pdw::io
