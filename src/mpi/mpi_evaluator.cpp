@@ -235,7 +235,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       held_[i] = std::move(h);
   };
   // Every idle rank gets work before any rank gets a second piece.
-  const auto hand_out_to_idle = [&] {
+  const auto keep_ranks_busy = [&] {
     for (const bool second : {false, true})
       for (int r = first; r < session_.size(); ++r)
         if (held_[static_cast<std::size_t>(r)].busy() == second) hand_out(r);
@@ -256,7 +256,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
     next_in_line(rank);
   };
 
-  hand_out_to_idle();
+  keep_ranks_busy();
   Pacing pacing;
   while (book_.remaining() > 0) {
     while (auto m = try_receive(any_source)) {
@@ -268,7 +268,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       Result r = decode_result(m->bytes);
       received(m->source, r.index, std::move(r.evaluation));
       pacing.something_happened();
-      hand_out_to_idle();
+      keep_ranks_busy();
     }
     check_timeouts();
     const auto pause = worker_may_run_dry() ? pacing.pause() : Pacing::unhurried;
@@ -277,7 +277,7 @@ void MpiEvaluator::run_batch(std::span<const std::vector<double>* const> genomes
       if (auto done = local_->finished(pause)) {
         received(master_rank, done->first, std::move(done->second));
         pacing.something_happened();
-        hand_out_to_idle();
+        keep_ranks_busy();
       }
     } else if (pause.count() > 0) {
       std::this_thread::sleep_for(pause);
