@@ -2,6 +2,7 @@
 seed; its progress callback is told each generation, and an exception from it (KeyboardInterrupt,
 as Ctrl-C gives) stops the run."""
 import json
+import warnings
 
 import pytest
 
@@ -95,5 +96,11 @@ def test_a_resume_with_the_legacy_settings_of_a_key_the_run_predates_warns(confi
     echo = json.loads((out / "config.json").read_text())
     del echo["stability"]["max_period"], echo["stability"]["period_rule"]  # as a run made before the key
     (out / "config.json").write_text(json.dumps(echo, indent=2) + "\n")
+    legacy = (out / "config.json").read_text()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the note raised: the resume stops before it saves anything
+        with pytest.raises(UserWarning, match="checkpoint predates stability.max_period"):
+            pdw.evolve(str(config), out=str(out), fields={"ga.generations": "1"}, resume=True)
+    assert (out / "config.json").read_text() == legacy
     with pytest.warns(UserWarning, match="checkpoint predates stability.max_period: resuming with stability.max_period = 2"):
         pdw.evolve(str(config), out=str(out), fields={"ga.generations": "1"}, resume=True)
