@@ -31,6 +31,17 @@ int main(int argc, char** argv) {
   app.footer(pdw::io::assets_note());
   app.set_version_flag("--version", std::string("pdw ") + pdw::version + "\n" + pdw::io::assets_note());
   for (const auto& command : pdw::app::registered_commands()) command.add(app);
+  // Only evolve and run hand work to MPI ranks.  Any other command under mpirun -n N would run on
+  // rank 0 while N - 1 ranks wait, and the user would think them used.
+  if (const int ranks = mpi->ranks(); ranks > 1)
+    for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+      if (command->get_name() != "evolve" && command->get_name() != "run")
+        command->preparse_callback([ranks, name = command->get_name()](std::size_t) {
+          throw std::runtime_error("mpirun -n " + std::to_string(ranks) + ": pdw " + name +
+                                   " does not use MPI ranks (only pdw evolve and pdw run share their evaluations over them), "
+                                   "so " + std::to_string(ranks - 1) + (ranks == 2 ? " rank" : " ranks") +
+                                   " would only wait; run it without mpirun (--threads, where it has them, uses a machine's cores)");
+        });
   // Messages name a request's fields; pdw names them by the flags of the command that ran.
   const auto ran = [&app]() -> const CLI::App* {
     const auto commands = app.get_subcommands();

@@ -94,6 +94,7 @@ MpiLaunch::~MpiLaunch() {
 }
 
 bool MpiLaunch::serves() const { return impl_ && impl_->session.rank() != master_rank; }
+int MpiLaunch::ranks() const { return impl_ ? impl_->session.size() : 1; }
 
 void MpiLaunch::name_fields(pdw::Message::NameOf name_of) { note_names = std::move(name_of); }
 
@@ -135,6 +136,7 @@ MpiLaunch::MpiLaunch(int&, char**&) {
 }
 MpiLaunch::~MpiLaunch() = default;
 bool MpiLaunch::serves() const { return false; }
+int MpiLaunch::ranks() const { return 1; }
 int MpiLaunch::serve() { return 0; }
 void MpiLaunch::name_fields(pdw::Message::NameOf) {}
 evolve::EvaluatorFactory mpi_evaluators(std::size_t, const std::filesystem::path&) { return {}; }

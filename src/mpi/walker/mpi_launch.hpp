@@ -22,6 +22,7 @@ class MpiLaunch {
   MpiLaunch& operator=(const MpiLaunch&) = delete;
 
   bool serves() const;  // a rank other than 0: serve() instead of running the command
+  int ranks() const;    // the MPI job's ranks (1 when not under an MPI launcher)
   int serve();          // returns the process's exit code
   // How the front end names a field (pdw: the flag) in the note mpi_evaluators composes.
   void name_fields(pdw::Message::NameOf name_of);

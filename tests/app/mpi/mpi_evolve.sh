@@ -40,6 +40,21 @@ grep -q "pdw: error: mpirun -n 3: more MPI ranks than the 2 individuals of a gen
 [[ ! -e $work/too-many ]] || fail "3 ranks for 2 individuals made $work/too-many"
 echo "ok: 3 ranks for 2 individuals: $(grep -o 'more MPI ranks.*' "$work/too-many.txt")"
 
+# 3b. A command that does not use MPI ranks, under mpirun -n 2: refused before it runs, not run on
+# rank 0 while rank 1 waits; on 1 rank it runs.
+walker=$source/assets/walkers/slope0.1-push.json
+set +e
+"${mpirun[@]}" -n 2 "$pdw" analyse "$walker" --steps 20 --out "$work/analyse-two" > /dev/null 2> "$work/analyse-two.txt"
+status=$?
+set -e
+((status != 0)) || fail "pdw analyse ran under mpirun -n 2"
+grep -q "pdw: error: mpirun -n 2: pdw analyse does not use MPI ranks (only pdw evolve and pdw run share their evaluations over them), so 1 rank would only wait" "$work/analyse-two.txt" ||
+  { cat "$work/analyse-two.txt" >&2; fail "no clear error for pdw analyse under mpirun -n 2"; }
+[[ ! -e $work/analyse-two ]] || fail "pdw analyse under mpirun -n 2 made $work/analyse-two"
+"${mpirun[@]}" -n 1 "$pdw" analyse "$walker" --steps 20 --out "$work/analyse-one" > /dev/null 2>> "$work/stderr.txt"
+[[ -s $work/analyse-one/gait.json ]] || fail "pdw analyse under mpirun -n 1 wrote no gait.json"
+echo "ok: pdw analyse under mpirun -n 2 refused, under -n 1 run"
+
 # 4. A worker rank killed mid-run: the job ends with an error naming the rank and the checkpoint,
 # and the checkpoint resumes (on 1 process) into the uninterrupted run.
 long=(--config "$tiny" --population 8 --generations 40)
