@@ -1,7 +1,7 @@
 #pragma once
 // Evaluations one after another on a thread of its own: how the MPI master evaluates too while its
 // main thread keeps handing out work (only that main thread calls MPI).  Jobs queue up in the order
-// started (the MPI evaluator queues a second guess behind the one running at a batch's end) and
+// started (the MPI evaluator queues a second job or guess behind the one running) and
 // their results come back in that order.  The thread runs problem.prepare_thread() when it starts
 // and finish_thread() when it stops.
 

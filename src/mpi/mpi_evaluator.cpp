@@ -132,7 +132,7 @@ void MpiEvaluator::wait_for_held() {
   }
 }
 
-// The rank has answered for what it held: it goes on to the guess queued behind, if any.
+// The rank has answered for what it held: it goes on to the work queued behind, if any.
 void MpiEvaluator::next_in_line(int rank) {
   const auto r = static_cast<std::size_t>(rank);
   held_.at(r) = queued_.at(r).value_or(Held{});

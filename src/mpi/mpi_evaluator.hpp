@@ -116,7 +116,7 @@ class MpiEvaluator final : public ga::Evaluator {
   Options options_;
   ga::GuessBook book_;
   std::vector<Held> held_;                   // per rank
-  std::vector<std::optional<Held>> queued_;  // per rank: a guess queued behind the one it holds
+  std::vector<std::optional<Held>> queued_;  // per rank: the job or guess queued behind the one it holds
   std::uint64_t guesses_sent_ = 0;
   bool timed_out_ = false;
   std::unique_ptr<LocalEvaluation> local_;  // null for a dedicated master; goes before held_
